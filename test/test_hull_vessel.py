@@ -105,10 +105,26 @@ def _document(**changes):
     ({'mass': {'mass_kg': 'displacement', 'kg_m': 0.24, 'roll_radius_of_gyration_m': 0.2,
                'pitch_radius_of_gyration_m': 1.0}}, 'own roll inertia'),
     ({'mass': {'mass_kg': 'displacement', 'kg_m': 0.24}}, "missing key 'roll_radius"),
+    ({'hydrodynamics': {'panels_per_demihull': 3}}, 'panels_per_demihull must be an integer'),
+    ({'hydrodynamics': {'panels_per_demihull': 48.5}}, 'panels_per_demihull must be an'),
+    ({'hydrodynamics': {'panels_per_demihull': True}}, 'panels_per_demihull must be an'),
+    ({'hydrodynamics': {'irregular_frequency_method': 3}}, 'must be a name'),
+    ({'hydrodynamics': {'panels': 48}}, 'unknown key'),
+    ({'hydrodynamics': 'auto'}, 'hydrodynamics must be a mapping'),
 ])
 def test_invalid_vessel_gives_clear_error(changes, message):
     with pytest.raises(ValueError, match=message):
         vessel_from_dict(_document(**changes))
+
+
+def test_hydrodynamics_section_is_optional_and_kept():
+    """Without the section both options are None (the solvers' defaults); given, kept."""
+    default = vessel_from_dict(_document())
+    assert (default.panels_per_demihull, default.irregular_frequency_method) == (None, None)
+    chosen = vessel_from_dict(_document(hydrodynamics={
+        'panels_per_demihull': 64, 'irregular_frequency_method': 'auto'}))
+    assert (chosen.panels_per_demihull, chosen.irregular_frequency_method) == (64, 'auto')
+    assert chosen.describe()['irregular_frequency_method'] == 'auto'
 
 
 def test_load_vessel_reports_the_file(tmp_path):

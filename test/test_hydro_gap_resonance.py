@@ -1,17 +1,20 @@
 # Copyright 2026 The twinhull_ros developers
 # SPDX-License-Identifier: Apache-2.0
 """
-Sharp gap resonances of twin sections with ``irregular_frequency_method='lid_dipoles'``.
+Sharp gap resonances of twin sections with the default ``'auto'`` and with ``'lid_dipoles'``.
 
 Regression for docs/validation.md check 6b: with the interior lid written as extra
-least-squares rows (``'lid_rows'``, the default), the damping peaks of sharp gap resonances
-collapse (TW2 sway at K T 1.119 to 20 % of its height, heave at K T 2.114 to 3e-5) and
-break the energy identity by 30-80 %. The square extended system with lid dipoles keeps
-them: a converged peak satisfies the energy identity and hardly moves when the panels are
-doubled. Also: the option reaches the solver through ``section_coefficients`` and the CLI.
+least-squares rows (``'lid_rows'``), the damping peaks of sharp gap resonances collapse
+(TW2 sway at K T 1.119 to 20 % of its height, heave at K T 2.114 to 3e-5) and break the
+energy identity by 30-80 %. The square extended system with lid dipoles keeps them: a
+converged peak satisfies the energy identity and hardly moves when the panels are doubled.
+``'auto'`` (the default) finds those frequencies by the conservation identities and solves
+them with lid dipoles. Also: the option reaches the solver through ``section_coefficients``
+and the CLI.
 """
 
 import csv
+import dataclasses
 import io
 
 import numpy as np
@@ -20,9 +23,12 @@ import pytest
 from twinhull_ros.cli import main
 from twinhull_ros.cli.section_command import COLUMNS
 from twinhull_ros.hull import sections
+from twinhull_ros.hydro import section_solver
 from twinhull_ros.hydro.coefficients import HEAVE, SWAY
-from twinhull_ros.hydro.interaction import section_coefficients
-from twinhull_ros.hydro.section_solver import solve_section
+from twinhull_ros.hydro.interaction import (
+    clear_cache, isolated_hulls_coefficients, section_coefficients, wave_interaction_coefficients)
+from twinhull_ros.hydro.section_solver import (
+    conservation_errors, IRREGULAR_FREQUENCY_METHODS, solve_section)
 
 RHO = 1000.0
 GRAVITY = 9.81
@@ -53,8 +59,8 @@ GAP_RESONANCES = {
 }
 """Sharp gap resonances; the tolerance is on the peak relative to twice the panels."""
 
-GAP_METHOD = 'lid_dipoles'
-"""The irregular-frequency method that must get the gap resonances right."""
+GAP_METHODS = ('auto', 'lid_dipoles')
+"""The irregular-frequency methods that must get the gap resonances right."""
 
 TW2_SWAY_WINDOW_KT = (1.11, 1.13)
 """K T band through the TW2 sway gap resonance where the two methods differ."""
@@ -62,9 +68,11 @@ TW2_SWAY_WINDOW_KT = (1.11, 1.13)
 CSV_RELATIVE_TOLERANCE = 1e-7
 """The CLI prints 8 significant digits."""
 
+ROUND_OFF = 1e-9
+"""Relative difference between solves of the same frequency in different batches."""
 
-def _damping_peak(demihull, half_separation, draft, mode, centre_kt, panels=None,
-                  method=GAP_METHOD):
+
+def _damping_peak(demihull, half_separation, draft, mode, centre_kt, method, panels=None):
     """Return (peak B_jj, energy-identity error there) by zooming onto the peak."""
     low, high = centre_kt - WINDOW_HALF_WIDTH_KT, centre_kt + WINDOW_HALF_WIDTH_KT
     for _ in range(ZOOMS):
@@ -81,13 +89,14 @@ def _damping_peak(demihull, half_separation, draft, mode, centre_kt, panels=None
     return damping[peak], abs(damping[peak] - radiated) / damping[peak]
 
 
+@pytest.mark.parametrize('method', GAP_METHODS)
 @pytest.mark.parametrize('label', sorted(GAP_RESONANCES))
-def test_gap_resonance_energy_identity_and_convergence(label):
+def test_gap_resonance_energy_identity_and_convergence(label, method):
     """At the default resolution: energy identity within 2 %, peak near the 2x-panel one."""
     demihull, half_separation, draft, mode, centre, tolerance = GAP_RESONANCES[label]
-    peak, energy_error = _damping_peak(demihull, half_separation, draft, mode, centre)
+    peak, energy_error = _damping_peak(demihull, half_separation, draft, mode, centre, method)
     fine_peak, fine_energy_error = _damping_peak(
-        demihull, half_separation, draft, mode, centre,
+        demihull, half_separation, draft, mode, centre, method,
         panels=2 * sections.DEFAULT_PANELS_PER_DEMIHULL)
     assert energy_error < ENERGY_LIMIT
     assert fine_energy_error < ENERGY_LIMIT
@@ -98,7 +107,7 @@ def test_lid_rows_spoil_the_tw2_sway_gap_resonance():
     """The same check sees the default method's problem (docs/validation.md 6b)."""
     demihull, half_separation, draft, mode, centre, _ = GAP_RESONANCES['TW2 sway']
     _, energy_error = _damping_peak(demihull, half_separation, draft, mode, centre,
-                                    method='lid_rows')
+                                    'lid_rows')
     assert energy_error > ENERGY_LIMIT
 
 
@@ -109,10 +118,10 @@ def _tw2_sway_window(count=4):
 
 
 def test_section_coefficients_pass_the_method_to_the_exact_solver():
-    """'exact' with either method equals solve_section with it; the two methods differ."""
+    """'exact' with any method equals solve_section with it; the lid methods differ."""
     _, omega = _tw2_sway_window()
     results = {}
-    for method in ('lid_rows', 'lid_dipoles'):
+    for method in IRREGULAR_FREQUENCY_METHODS:
         via_model = section_coefficients(TW_DEMIHULL, TW2_HALF_SEPARATION_M, omega, 'exact',
                                          rho=RHO, gravity=GRAVITY,
                                          irregular_frequency_method=method)
@@ -123,7 +132,7 @@ def test_section_coefficients_pass_the_method_to_the_exact_solver():
         results[method] = via_model.damping[:, SWAY, SWAY]
     default = section_coefficients(TW_DEMIHULL, TW2_HALF_SEPARATION_M, omega, 'exact',
                                    rho=RHO, gravity=GRAVITY)
-    np.testing.assert_array_equal(default.damping[:, SWAY, SWAY], results['lid_rows'])
+    np.testing.assert_array_equal(default.damping[:, SWAY, SWAY], results['auto'])
     assert np.max(np.abs(results['lid_dipoles'] - results['lid_rows'])) > (
         0.1 * np.max(results['lid_dipoles']))
 
@@ -136,7 +145,7 @@ def test_cli_irregular_method_reaches_the_solver(capsys):
                  '--count', str(kt.size)]
     column = [name for name, _ in COLUMNS].index('B_sway')
     area = 2.0 * TW_DEMIHULL.area_m2
-    for method in ('lid_rows', 'lid_dipoles'):
+    for method in IRREGULAR_FREQUENCY_METHODS:
         assert main(arguments + ['--irregular-method', method]) == 0
         captured = capsys.readouterr()
         assert f'irregular-frequency method {method}' in captured.err
@@ -167,12 +176,22 @@ def test_unknown_method_name_is_a_clear_value_error():
 
 
 @pytest.mark.parametrize('model', ['ohkusu', 'none'])
-def test_method_other_than_default_refused_by_non_exact_models(model):
-    """'ohkusu' and 'none' use the default single-demihull solve: say so, do not ignore."""
-    _, omega = _tw2_sway_window(count=1)
-    with pytest.raises(ValueError, match='exact solver only'):
-        section_coefficients(TW_DEMIHULL, TW2_HALF_SEPARATION_M, omega, model,
-                             irregular_frequency_method='lid_dipoles')
+def test_non_exact_models_apply_the_method_to_their_single_demihull(model):
+    """'ohkusu' and 'none' build on the single-demihull solve with the method asked for."""
+    _, omega = _tw2_sway_window(count=2)
+    clear_cache()
+    built = {method: section_coefficients(TW_DEMIHULL, TW2_HALF_SEPARATION_M, omega, model,
+                                          rho=RHO, gravity=GRAVITY,
+                                          irregular_frequency_method=method)
+             for method in ('lid_rows', 'lid_dipoles')}
+    combine = {'ohkusu': wave_interaction_coefficients, 'none': isolated_hulls_coefficients}
+    for method, coefficients in built.items():
+        single = solve_section(TW_DEMIHULL, omega, rho=RHO, gravity=GRAVITY,
+                               irregular_frequency_method=method)
+        expected = combine[model](single, TW2_HALF_SEPARATION_M, np.zeros(2))
+        np.testing.assert_allclose(coefficients.damping, expected.damping, rtol=1e-12,
+                                   atol=1e-12 * np.abs(expected.damping).max())
+    assert not np.array_equal(built['lid_rows'].added_mass, built['lid_dipoles'].added_mass)
 
 
 def test_no_removal_ignores_the_method():
@@ -183,3 +202,55 @@ def test_no_removal_ignores_the_method():
                for method in ('lid_rows', 'lid_dipoles')]
     np.testing.assert_array_equal(without[0].damping, without[1].damping)
     np.testing.assert_array_equal(without[0].added_mass, without[1].added_mass)
+
+
+def test_auto_solves_the_gap_resonance_with_lid_dipoles():
+    """Through the TW2 sway resonance 'auto' gives the lid-dipole result, not the lid rows'."""
+    _, omega = _tw2_sway_window(count=9)
+    solved = {method: solve_section(TW_DEMIHULL, omega, half_separation_m=TW2_HALF_SEPARATION_M,
+                                    rho=RHO, gravity=GRAVITY, irregular_frequency_method=method)
+              for method in IRREGULAR_FREQUENCY_METHODS}
+    rows_error = conservation_errors(solved['lid_rows'])
+    suspect = rows_error > section_solver.CONSERVATION_LIMIT
+    assert np.count_nonzero(suspect) >= 3
+    auto, dipoles = solved['auto'], solved['lid_dipoles']
+    # The second solve takes only the suspect frequencies: equal to round-off.
+    for name in ('damping', 'exciting_force'):
+        scale = np.abs(getattr(dipoles, name)).max()
+        np.testing.assert_allclose(getattr(auto, name)[suspect],
+                                   getattr(dipoles, name)[suspect],
+                                   rtol=ROUND_OFF, atol=ROUND_OFF * scale)
+    np.testing.assert_array_equal(auto.damping[~suspect], solved['lid_rows'].damping[~suspect])
+    assert np.all(conservation_errors(auto) < section_solver.CONSERVATION_LIMIT)
+
+
+def test_auto_keeps_lid_rows_where_they_conserve_energy():
+    """On TW1 over K T 0.2-2.2 nothing is suspect: 'auto' is 'lid_rows' bit for bit."""
+    omega = np.sqrt(np.linspace(0.2, 2.2, 21) / TW_DEMIHULL.draft_m * GRAVITY)
+    auto, rows = (solve_section(TW_DEMIHULL, omega, half_separation_m=0.27, rho=RHO,
+                                gravity=GRAVITY, irregular_frequency_method=method)
+                  for method in ('auto', 'lid_rows'))
+    assert np.all(conservation_errors(rows) < section_solver.CONSERVATION_LIMIT)
+    np.testing.assert_array_equal(auto.added_mass, rows.added_mass)
+    np.testing.assert_array_equal(auto.hull_exciting_force, rows.hull_exciting_force)
+
+
+def test_auto_decides_each_frequency_on_its_own():
+    """One frequency solved alone gives what it gives among many (no cross-frequency scale)."""
+    _, omega = _tw2_sway_window(count=9)
+    together = solve_section(TW_DEMIHULL, omega, half_separation_m=TW2_HALF_SEPARATION_M,
+                             rho=RHO, gravity=GRAVITY)
+    for index in (0, 4, 8):
+        alone = solve_section(TW_DEMIHULL, omega[index:index + 1],
+                              half_separation_m=TW2_HALF_SEPARATION_M, rho=RHO, gravity=GRAVITY)
+        np.testing.assert_allclose(alone.damping[0], together.damping[index],
+                                   rtol=ROUND_OFF, atol=ROUND_OFF * np.abs(together.damping).max())
+
+
+def test_conservation_errors_see_a_broken_identity():
+    """The check itself: a solution with its damping halved fails by 50 %."""
+    _, omega = _tw2_sway_window(count=1)
+    solved = solve_section(TW_DEMIHULL, omega, half_separation_m=0.27, rho=RHO, gravity=GRAVITY)
+    assert conservation_errors(solved)[0] < 0.01
+    broken = dataclasses.replace(solved, damping=0.5 * solved.damping)
+    assert conservation_errors(broken)[0] == pytest.approx(0.5, rel=0.05)

@@ -159,3 +159,25 @@ def test_mirror_rule_holds_for_the_strip_theory():
         assert scale > 0.0, name
         np.testing.assert_allclose(mirrored.rao[:, :, index], direct.rao[:, :, index],
                                    rtol=0.0, atol=1e-9 * scale, err_msg=name)
+
+
+def test_metadata_records_the_section_solver_options():
+    """The build records the panels and irregular-frequency method the tables used."""
+    from dataclasses import replace
+
+    from twinhull_ros.hull.vessel import load_vessel
+    vessel = load_vessel(Path(__file__).resolve().parents[1] / 'config' / 'vessels' / 'tw1.yaml')
+    default = build_database(vessel, wave_frequency=FREQUENCIES, speed=[0.0],
+                             compute=analytic_compute())
+    assert default.metadata['build_options']['section_solver'] == {
+        'panels_per_demihull': 48, 'irregular_frequency_method': 'lid_rows'}
+    chosen = build_database(replace(vessel, panels_per_demihull=64,
+                                    irregular_frequency_method='auto'),
+                            wave_frequency=FREQUENCIES, speed=[0.0], compute=analytic_compute())
+    assert chosen.metadata['build_options']['section_solver'] == {
+        'panels_per_demihull': 64, 'irregular_frequency_method': 'auto'}
+    assert chosen.metadata['vessel']['irregular_frequency_method'] == 'auto'
+    # A stand-in vessel without section solves records none.
+    assert build_database(VESSEL, wave_frequency=FREQUENCIES, speed=[0.0],
+                          compute=analytic_compute()).metadata['build_options'][
+        'section_solver'] is None

@@ -247,3 +247,31 @@ def test_paper_head_sea_formulation_long_wave_limits(tw1):
         assert np.all(np.diff(heave_error) < 0) and heave_error[-1] < 2e-3, speed
         assert np.all(np.diff(pitch_error) < 0) and pitch_error[-1] < 5e-3, speed
         assert np.angle(paper['pitch'][-1]) == pytest.approx(-np.pi / 2, abs=0.02)
+
+
+def test_vessel_file_section_options_reach_the_section_tables(tw1):
+    """hydrodynamics.panels_per_demihull and .irregular_frequency_method set every table."""
+    from dataclasses import replace
+
+    from twinhull_ros.hydro.interaction import section_coefficients
+    omega = _omega([0.6, 1.1])
+    chosen = replace(tw1.with_stations(11), panels_per_demihull=32,
+                     irregular_frequency_method='lid_dipoles')
+    model = motions.strip_model(chosen)
+    tables = motions.section_tables(model, omega, 'exact')
+    direct = section_coefficients(model.contours[0], chosen.half_separation_m, omega, 'exact',
+                                  rho=chosen.rho, gravity=chosen.gravity,
+                                  panels_per_demihull=32,
+                                  irregular_frequency_method='lid_dipoles')
+    assert tables[0].panel_midpoints.shape[0] == 2 * 32
+    expected = direct.added_mass + direct.damping / (1j * omega[:, None, None])
+    np.testing.assert_allclose(tables[0].complex_added_mass, expected, rtol=1e-12)
+
+
+def test_strip_default_method_and_unknown_method(tw1):
+    """No method in the vessel file: the strip default; an unknown one: a clear error."""
+    from dataclasses import replace
+    assert motions.section_options(tw1) == (None, motions.STRIP_IRREGULAR_FREQUENCY_METHOD)
+    wrong = replace(tw1, irregular_frequency_method='lid_magic')
+    with pytest.raises(ValueError, match="hydrodynamics.irregular_frequency_method.*'auto'"):
+        motions.compute_responses(wrong, _omega([0.5]), [0.0], [0.0])

@@ -127,10 +127,11 @@ def register(subparsers):
                         help='interaction model; default %(default)s')
     parser.add_argument('--irregular-method', choices=IRREGULAR_FREQUENCY_METHODS,
                         default=DEFAULT_IRREGULAR_FREQUENCY_METHOD,
-                        help='irregular-frequency removal of the exact solver: lid_rows '
-                             '(accurate at the default panels) or lid_dipoles (keeps sharp '
-                             'twin gap resonances, e.g. TW2; docs/theory_hydro.md); '
-                             'model exact or a single section only; default %(default)s')
+                        help='irregular-frequency removal of the section solver: auto '
+                             '(lid_rows, and lid_dipoles where the lid rows break energy '
+                             'conservation), lid_rows (accurate at the default panels, '
+                             'flattens sharp twin gap resonances) or lid_dipoles (keeps '
+                             'them, e.g. TW2); docs/theory_hydro.md; default %(default)s')
     parser.add_argument('--kt-min', type=_positive_float, default=DEFAULT_KT_MIN,
                         help='lowest K T (K = omega^2/g, T the draft); default %(default)s')
     parser.add_argument('--kt-max', type=_positive_float, default=DEFAULT_KT_MAX,

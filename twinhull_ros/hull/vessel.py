@@ -27,6 +27,7 @@ import numpy as np
 from twinhull_ros.config_files import read_yaml_file
 from twinhull_ros.constants import GRAVITY_M_S2
 from twinhull_ros.constants import RHO_FRESH_WATER_KG_M3
+from twinhull_ros.hull.sections import MIN_PANELS_PER_DEMIHULL
 
 DEFAULT_STATIONS = 41
 """Strip-theory stations of an analytic hull form when the file gives none."""
@@ -44,7 +45,7 @@ _GEOMETRY_DECIMALS = 12
 """Decimals used to recognise identical stations (same section shape)."""
 
 _TOP_KEYS = {'name', 'description', 'length_m', 'hull', 'demihulls', 'half_separation_m',
-             'spacing_ratio', 'water', 'mass', 'roll_damping', 'reporting'}
+             'spacing_ratio', 'water', 'mass', 'roll_damping', 'reporting', 'hydrodynamics'}
 _HULL_KEYS = {'form', 'demihull_half_breadth_m', 'draft_m', 'exponent',
               'parallel_middle_body_fraction', 'stations', 'offsets_file'}
 _WATER_KEYS = {'rho_kg_m3', 'gravity_m_s2'}
@@ -52,6 +53,7 @@ _MASS_KEYS = {'mass_kg', 'kg_m', 'lcg_m', 'roll_radius_of_gyration_m',
               'pitch_radius_of_gyration_m', 'yaw_radius_of_gyration_m'}
 _ROLL_DAMPING_KEYS = {'viscous_fraction_of_critical'}
 _REPORTING_KEYS = {'sway_point_above_g_m'}
+_HYDRODYNAMICS_KEYS = {'panels_per_demihull', 'irregular_frequency_method'}
 
 
 @dataclass(frozen=True)
@@ -229,6 +231,13 @@ class Vessel:
         Extra linear roll damping as a fraction of critical (0: potential damping only).
     sway_point_above_g_m : float
         Height above G of the point whose sway the paper reports [m] (0.353 for TW1/TW2).
+    panels_per_demihull : int or None
+        Wetted panels per demihull of every station (None: the section solver's default,
+        ``sections.DEFAULT_PANELS_PER_DEMIHULL``).
+    irregular_frequency_method : str or None
+        How the exact section solver removes irregular frequencies (a name of
+        ``hydro.section_solver.IRREGULAR_FREQUENCY_METHODS``, checked by the strip theory);
+        None: the strip theory's default (``strip.motions``).
 
     """
 
@@ -245,6 +254,8 @@ class Vessel:
     radii_of_gyration_m: np.ndarray
     viscous_roll_damping_fraction: float = 0.0
     sway_point_above_g_m: float = 0.0
+    panels_per_demihull: object = None
+    irregular_frequency_method: object = None
 
     @property
     def length_m(self):
@@ -287,6 +298,8 @@ class Vessel:
             'radii_of_gyration_m': [float(v) for v in self.radii_of_gyration_m],
             'viscous_roll_damping_fraction': self.viscous_roll_damping_fraction,
             'hull_form': type(self.hull_form).__name__,
+            'panels_per_demihull': self.panels_per_demihull,
+            'irregular_frequency_method': self.irregular_frequency_method,
         }
 
 
@@ -340,13 +353,30 @@ def vessel_from_dict(document, base_directory='.'):
                          f'got {fraction}')
     reporting = _mapping(document.get('reporting', {}), 'reporting', _REPORTING_KEYS)
     sway_point = _number(reporting, 'sway_point_above_g_m', 'reporting', 0.0)
+    panels, method = _hydrodynamics(document.get('hydrodynamics', {}))
     return Vessel(
         name=name, description=str(document.get('description', '')), hull_form=hull_form,
         number_of_demihulls=demihulls, half_separation_m=half_separation,
         stations_m=stations, rho=rho, gravity=gravity, mass_kg=mass,
         centre_of_gravity=np.array([lcg, 0.0, kg - hull_form.draft_m]),
         radii_of_gyration_m=np.array([roll_radius, pitch_radius, yaw_radius]),
-        viscous_roll_damping_fraction=fraction, sway_point_above_g_m=sway_point)
+        viscous_roll_damping_fraction=fraction, sway_point_above_g_m=sway_point,
+        panels_per_demihull=panels, irregular_frequency_method=method)
+
+
+def _hydrodynamics(section):
+    """Return (panels per demihull or None, method name or None) of ``hydrodynamics``."""
+    section = _mapping(section, 'hydrodynamics', _HYDRODYNAMICS_KEYS)
+    panels = section.get('panels_per_demihull')
+    if panels is not None and (isinstance(panels, bool) or not isinstance(panels, int)
+                               or panels < MIN_PANELS_PER_DEMIHULL):
+        raise ValueError(f'hydrodynamics.panels_per_demihull must be an integer >= '
+                         f'{MIN_PANELS_PER_DEMIHULL}, got {panels!r}')
+    method = section.get('irregular_frequency_method')
+    if method is not None and not isinstance(method, str):
+        raise ValueError(f'hydrodynamics.irregular_frequency_method must be a name, '
+                         f'got {method!r}')
+    return panels, method
 
 
 def _hull_form(hull, length, base_directory):

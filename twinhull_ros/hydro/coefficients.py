@@ -29,6 +29,13 @@ STARBOARD_HULL, PORT_HULL = 0, 1
 """Indices of the demihull axis of a twin section."""
 
 
+FREQUENCY_FIELDS = (
+    'added_mass', 'damping', 'far_field_amplitude', 'exciting_force', 'exciting_force_haskind',
+    'froude_krylov_force', 'reflection', 'transmission', 'hull_added_mass', 'hull_damping',
+    'hull_exciting_force', 'radiation_potential', 'diffraction_potential')
+"""``SectionCoefficients`` fields whose first axis is the frequency (besides ``omega``)."""
+
+
 @dataclass(frozen=True)
 class SectionCoefficients:
     """

@@ -95,7 +95,7 @@ def cached_solve(demihull, omega, *, half_separation_m=None, rho, gravity,
     panels_per_demihull : int or None
         Panel count (None: the solver's default).
     irregular_frequency_method : str
-        ``section_solver.IRREGULAR_FREQUENCY_METHODS`` (default ``'lid_rows'``).
+        ``section_solver.IRREGULAR_FREQUENCY_METHODS`` (default ``'auto'``).
 
     Returns
     -------
@@ -122,7 +122,8 @@ def cached_solve(demihull, omega, *, half_separation_m=None, rho, gravity,
 
 
 def single_demihull_coefficients(demihull, omega, *, rho, gravity, roll_axis_z_m=0.0,
-                                 panels_per_demihull=None):
+                                 panels_per_demihull=None,
+                                 irregular_frequency_method=DEFAULT_IRREGULAR_FREQUENCY_METHOD):
     """
     Solve (or reuse) the isolated demihull, roll about its own centre (0, z_r).
 
@@ -140,6 +141,8 @@ def single_demihull_coefficients(demihull, omega, *, rho, gravity, roll_axis_z_m
         z_r [m] of the roll axis.
     panels_per_demihull : int or None
         Panel count (None: the solver's default).
+    irregular_frequency_method : str
+        ``section_solver.IRREGULAR_FREQUENCY_METHODS`` (default ``'auto'``).
 
     Returns
     -------
@@ -149,7 +152,8 @@ def single_demihull_coefficients(demihull, omega, *, rho, gravity, roll_axis_z_m
     """
     return cached_solve(demihull, omega, rho=rho, gravity=gravity,
                         reference_point=(0.0, roll_axis_z_m),
-                        panels_per_demihull=panels_per_demihull)
+                        panels_per_demihull=panels_per_demihull,
+                        irregular_frequency_method=irregular_frequency_method)
 
 
 def clear_cache():
@@ -573,11 +577,9 @@ def section_coefficients(demihull, half_separation_m, omega, model='exact', *,
         Panel count per demihull (None: the solver's default).
     irregular_frequency_method : str
         How the exact solver removes irregular frequencies
-        (``section_solver.IRREGULAR_FREQUENCY_METHODS``): ``'lid_rows'`` (default) or
-        ``'lid_dipoles'``, which keeps the sharp gap resonances of wide twins
-        (docs/theory_hydro.md). Used by ``model='exact'`` and by the single section
-        (``half_separation_m=None``, the same solver); ``'ohkusu'`` and ``'none'`` build
-        on the default single-demihull solve and refuse any other method (ValueError).
+        (``section_solver.IRREGULAR_FREQUENCY_METHODS``, default ``'auto'``;
+        docs/theory_hydro.md): for ``model='exact'`` in the twin solve, for ``'ohkusu'``
+        and ``'none'`` in the single-demihull solve they build on.
 
     Returns
     -------
@@ -587,11 +589,6 @@ def section_coefficients(demihull, half_separation_m, omega, model='exact', *,
     """
     validate_model(model)
     validate_irregular_frequency_method(irregular_frequency_method)
-    if (half_separation_m is not None and model != 'exact'
-            and irregular_frequency_method != DEFAULT_IRREGULAR_FREQUENCY_METHOD):
-        raise ValueError(
-            f'irregular_frequency_method {irregular_frequency_method!r} applies to the '
-            f"exact solver only (model 'exact'), not to model {model!r}")
     reference_point = np.asarray(reference_point, dtype=float)
     if reference_point.shape != (2,) or not np.all(np.isfinite(reference_point)):
         raise ValueError(f'reference_point must be two finite numbers, got {reference_point}')
@@ -610,7 +607,8 @@ def section_coefficients(demihull, half_separation_m, omega, model='exact', *,
             irregular_frequency_method=irregular_frequency_method)
     single = single_demihull_coefficients(
         demihull, omega, rho=rho, gravity=gravity, roll_axis_z_m=reference_point[1],
-        panels_per_demihull=panels_per_demihull)
+        panels_per_demihull=panels_per_demihull,
+        irregular_frequency_method=irregular_frequency_method)
     if model == 'ohkusu':
         return wave_interaction_coefficients(single, half_separation_m, reference_point)
     return isolated_hulls_coefficients(single, half_separation_m, reference_point)

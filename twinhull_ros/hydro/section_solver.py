@@ -25,6 +25,13 @@ surface inside each demihull's waterline:
 Both share the mesh, the influence matrices and the post-processing; only the lid
 unknowns, the lid equations and the lid term of the far field differ.
 
+``'auto'`` (the default) takes the best of both, frequency by frequency: it solves with
+``'lid_rows'`` and checks the two conservation identities that every exact solution obeys
+(radiation damping equals radiated energy, |R|² + |T|² = 1). Where the least-squares lid
+rows have suppressed a sharp gap resonance these fail by 10-100 %, against < 1 % elsewhere
+at the default panels (docs/validation.md 6b); those frequencies are solved again with
+``'lid_dipoles'``, whose result is kept where it satisfies the identities better.
+
 The twin section is symmetric about y = 0 (and a single demihull about its centre plane),
 so the problem is solved as a symmetric and an antisymmetric half problem.
 """
@@ -32,6 +39,7 @@ so the problem is solved as a symmetric and an antisymmetric half problem.
 import contextlib
 import ctypes
 import ctypes.util
+import dataclasses
 from dataclasses import dataclass
 import functools
 import glob
@@ -43,7 +51,7 @@ from scipy.linalg import lapack
 from twinhull_ros.constants import GRAVITY_M_S2, RHO_FRESH_WATER_KG_M3
 from twinhull_ros.hull import sections
 from twinhull_ros.hydro import green
-from twinhull_ros.hydro.coefficients import N_MODES, SectionCoefficients
+from twinhull_ros.hydro.coefficients import FREQUENCY_FIELDS, N_MODES, SectionCoefficients
 
 FREQUENCY_CHUNK = 16
 """Frequencies assembled and solved together (bounds the memory of the batched arrays)."""
@@ -63,11 +71,29 @@ LID_ROWS = 'lid_rows'
 LID_DIPOLES = 'lid_dipoles'
 """Square extended system with lid dipole densities (Lee, Newman & Zhu)."""
 
-IRREGULAR_FREQUENCY_METHODS = (LID_ROWS, LID_DIPOLES)
+AUTO = 'auto'
+"""``'lid_rows'``, and ``'lid_dipoles'`` where the lid rows break conservation (default)."""
+
+IRREGULAR_FREQUENCY_METHODS = (AUTO, LID_ROWS, LID_DIPOLES)
 """Names accepted by ``solve_section(irregular_frequency_method=...)``."""
 
-DEFAULT_IRREGULAR_FREQUENCY_METHOD = LID_ROWS
-"""The accurate method at the default panels; see the module docstring for the trade."""
+MESH_METHODS = (LID_ROWS, LID_DIPOLES)
+"""The methods that are one discretisation (``'auto'`` combines them)."""
+
+DEFAULT_IRREGULAR_FREQUENCY_METHOD = AUTO
+"""Accurate at the default panels and at sharp gap resonances (module docstring)."""
+
+CONSERVATION_LIMIT = 0.05
+"""
+``'auto'``: largest ``conservation_errors`` of a ``'lid_rows'`` solution kept as it is.
+
+Measured at 48 panels over K T 0.05-3 (docs/validation.md 6b): where the lid rows are
+right the errors stay below 1 % on smooth sections (single TW demihull 0.5 %, TW1 and twin
+semicircles 2P/T = 3 below 3 %, at K T -> 3 where the panels become coarse) and below 9 %
+on a rectangle (its corners, both methods alike); at suppressed gap resonances (TW2, twin
+semicircles 2P/T = 5) they reach 85-99 %. Frequencies above the limit are solved again with
+``'lid_dipoles'``; a false alarm only costs that second solve.
+"""
 
 LID_ROW_WEIGHT = 1.0
 """``'lid_rows'``: weight of the interior free-surface rows against the body rows."""
@@ -174,14 +200,14 @@ class SectionMesh:
 
 def build_mesh(demihull, half_separation_m=None, panels_per_demihull=None,
                remove_irregular=True,
-               irregular_frequency_method=DEFAULT_IRREGULAR_FREQUENCY_METHOD):
+               irregular_frequency_method=LID_ROWS):
     """
     Panel a single demihull (centre plane y = 0) or a twin section (y = ∓P).
 
     The lid follows ``irregular_frequency_method`` (``IRREGULAR_FREQUENCY_METHODS``):
     collocation points only for ``'lid_rows'``, panels for ``'lid_dipoles'``.
     """
-    method = validate_irregular_frequency_method(irregular_frequency_method)
+    method = _validate_mesh_method(irregular_frequency_method)
     if half_separation_m is None:
         hull_nodes = [demihull.panels(panels_per_demihull)]
         lid_nodes = [demihull.lid_nodes(panels_per_demihull)]
@@ -247,8 +273,10 @@ def solve_section(demihull, omega, *, half_separation_m=None, rho=RHO_FRESH_WATE
         Add the interior free-surface lids that remove irregular frequencies (False: no
         removal at all, whatever the method).
     irregular_frequency_method : str
-        How the lids remove them, one of ``IRREGULAR_FREQUENCY_METHODS``: ``'lid_rows'``
-        (default; least-squares lid rows, the most accurate at the default panels, but it
+        How the lids remove them, one of ``IRREGULAR_FREQUENCY_METHODS``: ``'auto'``
+        (default: ``'lid_rows'``, and ``'lid_dipoles'`` at the frequencies where the lid
+        rows break conservation by more than ``CONSERVATION_LIMIT``), ``'lid_rows'``
+        (least-squares lid rows, the most accurate at the default panels, but it
         suppresses sharp twin gap resonances) or ``'lid_dipoles'`` (square system with lid
         dipoles; converged gap resonances, less accurate elsewhere at 48 panels). See
         docs/theory_hydro.md. ValueError for any other name.
@@ -265,15 +293,62 @@ def solve_section(demihull, omega, *, half_separation_m=None, rho=RHO_FRESH_WATE
     reference = np.asarray(reference_point, dtype=float)
     if reference.shape != (2,) or not np.all(np.isfinite(reference)):
         raise ValueError(f'reference_point must be two finite numbers, got {reference_point!r}')
-    solver = section_solver(demihull, half_separation_m, panels_per_demihull, remove_irregular,
-                            irregular_frequency_method)
-    return solver.solve(omega, rho=rho, gravity=gravity, reference_point=reference,
-                        model='single' if half_separation_m is None else 'exact')
+    method = validate_irregular_frequency_method(irregular_frequency_method)
+    model = 'single' if half_separation_m is None else 'exact'
+
+    def solve_with(mesh_method, frequencies):
+        solver = section_solver(demihull, half_separation_m, panels_per_demihull,
+                                remove_irregular, mesh_method)
+        return solver.solve(frequencies, rho=rho, gravity=gravity, reference_point=reference,
+                            model=model)
+
+    if method != AUTO or not remove_irregular:
+        return solve_with(LID_ROWS if method == AUTO else method, omega)
+    result = solve_with(LID_ROWS, omega)
+    errors = conservation_errors(result)
+    suspect = np.flatnonzero(errors > CONSERVATION_LIMIT)
+    if suspect.size == 0:
+        return result
+    second = solve_with(LID_DIPOLES, omega[suspect])
+    better = conservation_errors(second) < errors[suspect]
+    return _replace_frequencies(result, suspect[better], second, np.flatnonzero(better))
+
+
+def conservation_errors(coefficients):
+    """
+    Return (F,) the worst violation of the conservation identities at each frequency.
+
+    The largest of |B_jj - B_rad,j| / max(B_jj, B_rad,j) over the radiation modes
+    (B_rad,j = ρ g² (|a+|² + |a-|²) / (2 ω³), the damping from the radiated energy) and of
+    | |R|² + |T|² - 1 | over the beam-wave directions. Each frequency on its own, so that a
+    solve of one frequency gives the same answer as a solve of many.
+    """
+    far = coefficients.far_field_amplitude
+    radiated = coefficients.rho * coefficients.gravity ** 2 * np.sum(np.abs(far) ** 2, axis=-1)
+    radiated /= 2.0 * coefficients.omega[:, None] ** 3
+    damping = np.diagonal(coefficients.damping, axis1=1, axis2=2)
+    scale = np.maximum(np.maximum(np.abs(damping), radiated), np.finfo(float).tiny)
+    radiation = np.max(np.abs(damping - radiated) / scale, axis=1)
+    energy = np.abs(coefficients.reflection) ** 2 + np.abs(coefficients.transmission) ** 2
+    diffraction = np.max(np.abs(energy - 1.0).reshape(len(coefficients.omega), -1), axis=1)
+    return np.maximum(radiation, diffraction)
+
+
+def _replace_frequencies(result, rows, other, other_rows):
+    """Return ``result`` with the frequency rows ``rows`` taken from ``other``'s ``other_rows``."""
+    if rows.size == 0:
+        return result
+    merged = {}
+    for name in FREQUENCY_FIELDS:
+        values = getattr(result, name).copy()
+        values[rows] = getattr(other, name)[other_rows]
+        merged[name] = values
+    return dataclasses.replace(result, **merged)
 
 
 def section_solver(demihull, half_separation_m=None, panels_per_demihull=None,
                    remove_irregular=True,
-                   irregular_frequency_method=DEFAULT_IRREGULAR_FREQUENCY_METHOD):
+                   irregular_frequency_method=LID_ROWS):
     """
     Return the (cached) frequency-independent ``SectionSolver`` of a section.
 
@@ -281,7 +356,7 @@ def section_solver(demihull, half_separation_m=None, panels_per_demihull=None,
     ``SOLVER_CACHE_SIZE`` sections, so solving one section again for other frequencies, or
     many identical stations of a parallel middle body, costs only the frequency work.
     """
-    method = validate_irregular_frequency_method(irregular_frequency_method)
+    method = _validate_mesh_method(irregular_frequency_method)
     points = np.ascontiguousarray(demihull.half_points, dtype=float)
     key = (points.tobytes(), points.shape,
            None if half_separation_m is None else float(half_separation_m),
@@ -301,6 +376,14 @@ def validate_irregular_frequency_method(name):
     if not isinstance(name, str) or name not in IRREGULAR_FREQUENCY_METHODS:
         choices = ', '.join(repr(m) for m in IRREGULAR_FREQUENCY_METHODS)
         raise ValueError(f'irregular_frequency_method must be one of {choices}, got {name!r}')
+    return name
+
+
+def _validate_mesh_method(name):
+    """Return ``name`` if it is one of ``MESH_METHODS`` (``'auto'`` is not one mesh)."""
+    validate_irregular_frequency_method(name)
+    if name not in MESH_METHODS:
+        raise ValueError(f'a section mesh needs one of {MESH_METHODS}, got {name!r}')
     return name
 
 

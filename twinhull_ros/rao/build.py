@@ -177,6 +177,17 @@ def vessel_description(vessel, source=None):
     return _json_ready(facts)
 
 
+def _section_solver_options(vessel):
+    """Return the section solver options the strip theory uses for ``vessel`` (JSON), or None."""
+    if not hasattr(vessel, 'irregular_frequency_method'):
+        return None  # a stand-in vessel of a test: no section solves
+    from twinhull_ros.hull.sections import DEFAULT_PANELS_PER_DEMIHULL
+    from twinhull_ros.strip.motions import section_options
+    panels, method = section_options(vessel)
+    return {'panels_per_demihull': DEFAULT_PANELS_PER_DEMIHULL if panels is None else panels,
+            'irregular_frequency_method': method}
+
+
 def _json_ready(value):
     """Convert numpy scalars/arrays and tuples inside ``value`` to plain JSON types."""
     if isinstance(value, dict):
@@ -298,6 +309,7 @@ def build_database(vessel, *, wave_frequency=None, heading_deg=None, speed=None,
         'froude_numbers': (speeds / math.sqrt(gravity * length_m)).tolist(),
         'mirror': bool(mirror),
         'mirror_signs': {name: MIRROR_SIGNS[name] for name in names} if mirror else None,
+        'section_solver': _section_solver_options(vessel),
         'build_seconds': round(elapsed, 3),
     }
     options.update(_json_ready(extra_options or {}))

@@ -26,7 +26,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from twinhull_ros.hydro.coefficients import TOWARDS_PORT
-from twinhull_ros.hydro.section_solver import single_threaded_blas
+from twinhull_ros.hydro.section_solver import (
+    LID_ROWS, single_threaded_blas, validate_irregular_frequency_method)
 from twinhull_ros.responses import LOAD_NAMES, MOTION_NAMES
 from twinhull_ros.strip import section_table
 
@@ -48,6 +49,20 @@ SECTION_MAP_X = np.array([[0, 0, 0, 0, 1], [0, 0, 0, -1, 0], [0, 0, 0, 0, 0]], d
 STRIP_FIELDS = ('complex_added_mass', 'hull_complex_added_mass', 'total_diffraction_rows',
                 'hull_diffraction_rows')
 """Table fields the general strip theory interpolates."""
+
+STRIP_IRREGULAR_FREQUENCY_METHOD = LID_ROWS
+"""
+Irregular-frequency method of the section tables unless the vessel file names one.
+
+Not the section solver's ``'auto'``: that one resolves every sharp gap resonance of a twin
+section, and the fine end stations of a catamaran (narrow demihulls, a wide gap) have
+resonances narrower than any frequency grid of the tables and databases (widths below
+0.01 in K T). Sampled at grid points they make the spectral statistics depend on where
+each spike lands: for TW1 the pitch-connecting moment's significant value changed by up to
+250 % between 48 and 96 panels in seas of T_p >= 1.5 s, against 11 % with the lid rows,
+whose least squares damp those resonances (docs/theory_strip.md, "Gap resonances of the end
+stations"). A vessel file can ask for ``'auto'`` (``hydrodynamics.irregular_frequency_method``).
+"""
 
 _TABLE_CACHE = {}
 _TABLE_CACHE_SIZE = 32
@@ -201,19 +216,38 @@ def effective_encounter_frequency(wave_frequency, encounter, length_m, gravity):
     return sign * np.maximum(np.abs(encounter), floor)
 
 
+def section_options(vessel):
+    """
+    Return the section solver options of ``vessel``: (panels or None, method name).
+
+    The method is the vessel file's ``hydrodynamics.irregular_frequency_method`` or
+    ``STRIP_IRREGULAR_FREQUENCY_METHOD``; ValueError naming the valid methods otherwise.
+    """
+    method = vessel.irregular_frequency_method
+    if method is None:
+        method = STRIP_IRREGULAR_FREQUENCY_METHOD
+    try:
+        validate_irregular_frequency_method(method)
+    except ValueError as error:
+        raise ValueError(f'vessel {vessel.name}: hydrodynamics.{error}') from None
+    return vessel.panels_per_demihull, method
+
+
 def section_tables(model, omega_grid, interaction_model, progress=None):
     """Return one ``SectionTable`` per distinct station shape on ``omega_grid`` (cached)."""
     from twinhull_ros.hydro.interaction import section_coefficients
     vessel = model.vessel
+    panels, method = section_options(vessel)
     tables = []
     for index, contour in enumerate(model.contours):
         key = (interaction_model, vessel.half_separation_m, vessel.rho, vessel.gravity,
-               contour.half_points.tobytes(), omega_grid.tobytes())
+               contour.half_points.tobytes(), omega_grid.tobytes(), panels, method)
         table = _TABLE_CACHE.get(key)
         if table is None:
             coefficients = section_coefficients(
                 contour, vessel.half_separation_m, omega_grid, interaction_model,
-                rho=vessel.rho, gravity=vessel.gravity)
+                rho=vessel.rho, gravity=vessel.gravity, panels_per_demihull=panels,
+                irregular_frequency_method=method)
             table = section_table.build_table(coefficients)
             if len(_TABLE_CACHE) >= _TABLE_CACHE_SIZE:
                 _TABLE_CACHE.pop(next(iter(_TABLE_CACHE)))
