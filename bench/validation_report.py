@@ -350,6 +350,9 @@ GAP_RESONANCE_POINTS = 81
 GAP_RESONANCE_ZOOMS = 3
 """Zoom steps: each narrows the window to four grid steps round the damping peak."""
 
+GAP_RESONANCE_METHODS = ('auto', 'lid_rows', 'lid_dipoles', None)
+"""Irregular-frequency methods compared at the gap resonances (None: no lid)."""
+
 
 def _peak_by_zoom(solve, centre, mode):
     """Zoom onto the damping peak of ``solve(kt)``; return (peak B, K T, energy error there)."""
@@ -380,18 +383,20 @@ def gap_resonances(quick):
         ohkusu_peak, ohkusu_kt, _ = _peak_by_zoom(ohkusu, centre, mode)
         rows.append([label, '-', 'ohkusu', ohkusu_peak, f'{ohkusu_kt:.5f}', None, 1.0])
         for panels in counts:
-            for remove in (True, False):
+            for method in GAP_RESONANCE_METHODS:
                 def exact(kt):
                     return solve_section(contour, _omega(kt, length),
                                          half_separation_m=half_separation, rho=RHO,
                                          gravity=GRAVITY, panels_per_demihull=panels,
-                                         remove_irregular=remove)
+                                         remove_irregular=method is not None,
+                                         irregular_frequency_method=method or 'lid_rows')
                 peak, at_kt, energy = _peak_by_zoom(exact, centre, mode)
-                rows.append([label, panels, f'exact, lid {_yes(remove)}', peak, f'{at_kt:.5f}',
-                             energy, peak / ohkusu_peak])
+                rows.append([label, panels, f'exact, {method or "no lid"}', peak,
+                             f'{at_kt:.5f}', energy, peak / ohkusu_peak])
     _print_table(
         f'6b. Sharp gap resonances (window K T ± {GAP_RESONANCE_HALF_WIDTH_KT}, zoomed '
-        f'{GAP_RESONANCE_ZOOMS}x onto the peak): exact with and without the lid, and ohkusu',
+        f'{GAP_RESONANCE_ZOOMS}x onto the peak): exact with each irregular-frequency method '
+        'and without the lid, and ohkusu',
         ['resonance', 'panels', 'model', 'peak B_jj', 'at KT', '|B - B_energy| / B at peak',
          'peak / ohkusu peak'], rows,
         'B_jj in kg/(m·s) per m. A converged exact peak is stable in the panel count and '
