@@ -554,3 +554,79 @@ def test_broadest_spreading_at_every_heading_offset():
         prediction = predictor.predict(sea, 0.0, float(beta))
         assert prediction.ok, prediction.message
         assert prediction.motions['heave'].m0 == pytest.approx(reference, rel=1e-12)
+
+
+@pytest.mark.parametrize('spreading_s', (1.0, 3.0, 10.0, 60.0))
+def test_spread_window_equals_interpolating_each_direction(spreading_s):
+    """The tabulated window weights equal each direction's linear interpolation."""
+    heading_count = 24
+    predictor = Predictor(make_database({'heave': constant(1.0)}, heading_count=heading_count,
+                                        omega=np.linspace(0.3, 3.0, 20)), make_profile())
+    step = 2.0 * math.pi / heading_count
+    offsets, weights = spectra.spreading_directions(spreading_s, DEFAULT_DIRECTIONS)
+    for beta in np.concatenate([np.linspace(0.0, 2.0 * math.pi, 97), [3 * step, 1e-14]]):
+        start, window = predictor._direction_weights(float(beta), spreading_s)
+        expected = np.zeros(heading_count)
+        for offset, weight in zip(offsets, weights):
+            position = (beta + offset) / step
+            lower = math.floor(position)
+            expected[lower % heading_count] += weight * (1.0 - (position - lower))
+            expected[(lower + 1) % heading_count] += weight * (position - lower)
+        folded = np.zeros(heading_count)
+        np.add.at(folded, (start + np.arange(window.size)) % heading_count, window)
+        np.testing.assert_allclose(folded, expected, rtol=0.0, atol=1e-14)
+
+
+DEFAULT_DIRECTIONS = predictor_module.DEFAULT_SPREADING_DIRECTIONS
+
+
+def test_lazy_views_equal_plain_dicts_of_the_same_statistics():
+    """Views compare, iterate and print as the dicts of the objects they build."""
+    prediction = Predictor(full_database(), full_profile()).predict(
+        SeaState(2.0, 8.0, spreading_s=10.0), 3.0, 2.5)
+    motions = dict(prediction.motions)
+    assert prediction.motions == motions and motions == prediction.motions
+    assert 'heave' in prediction.motions and 'surge' not in prediction.motions
+    assert prediction.motions.get('surge') is None
+    assert prediction.motions['heave'] is prediction.motions['heave']     # built once
+    assert repr(prediction.motions) == repr(motions)
+    nested = {point: dict(axes) for point, axes in prediction.accelerations.items()}
+    assert prediction.accelerations == nested
+    assert predictor_module.significant_amplitudes(prediction.loads, LOAD_NAMES + ('x',)) == [
+        prediction.loads[name].significant_amplitude for name in LOAD_NAMES] + [0.0]
+    assert predictor_module.significant_amplitudes(dict(prediction.loads), LOAD_NAMES) == [
+        prediction.loads[name].significant_amplitude for name in LOAD_NAMES]
+    checks = tuple(prediction.checks)
+    assert prediction.checks == checks and checks == prediction.checks
+    assert prediction.checks[1:] == checks[1:]
+    assert prediction.check_levels == tuple(check.level for check in checks)
+    assert predictor_module.Prediction(ok=True, message='', checks=checks).check_levels == (
+        prediction.check_levels)
+
+
+def test_scalar_statistics_equal_the_array_functions():
+    """Period and most probable maximum of one response, as the vectorised functions."""
+    exposure = 1800.0
+    for m0, m2 in ((0.5, 2.0), (1.5, 0.2), (9.0, 1e-9), (0.0, 0.0), (0.0, 1.0), (2.0, 0.0),
+                   (1e-300, 1.0)):
+        table = statistics.response_statistics(np.array([[m0], [m2], [0.0]]), exposure)
+        assert statistics.zero_crossing_period_s(m0, m2) == pytest.approx(table[5, 0],
+                                                                          rel=1e-14)
+        assert statistics.most_probable_maximum_value(m0, m2, exposure) == pytest.approx(
+            table[6, 0], rel=1e-14)
+    # negative round-off in m2 counts no cycles: the single-amplitude value √m0
+    assert statistics.most_probable_maximum_value(4.0, -1e-20, exposure) == 2.0
+
+
+def test_kept_sea_state_terms_are_used_only_for_an_equal_sea():
+    """Another sea state object with other values is never answered from the kept terms."""
+    database = full_database()
+    kept = Predictor(database, full_profile())
+    first = SeaState(2.0, 8.0, spreading_s=10.0)
+    kept.predict(first, 1.0, 2.0)
+    others = (SeaState(2.0, 8.0, spreading_s=11.0), SeaState(2.0 + 1e-9, 8.0, spreading_s=10.0))
+    for other in others:
+        fresh = Predictor(database, full_profile()).predict(other, 1.0, 2.0)
+        assert kept.predict(other, 1.0, 2.0) == fresh
+    equal_copy = SeaState(2.0, 8.0, spreading_s=10.0)
+    assert kept.predict(equal_copy, 1.0, 2.0) == kept.predict(first, 1.0, 2.0)

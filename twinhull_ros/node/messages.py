@@ -15,6 +15,7 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import AccelStamped, Vector3Stamped, WrenchStamped
 
 from twinhull_ros.predict.navigation import heading_deg_from_enu_yaw, yaw_from_quaternion
+from twinhull_ros.predict.predictor import significant_amplitudes
 from twinhull_ros.seastate.spectra import SeaState, validate_sea_state
 
 SEA_STATE_FIELDS = ('significant_wave_height_m', 'peak_period_s', 'wave_from_deg',
@@ -50,6 +51,9 @@ MOTION_TRANSLATIONS = ('surge', 'sway', 'heave')
 
 MOTION_ROTATIONS = ('roll', 'pitch', 'yaw')
 """Rotation components x, y, z of the rotation message."""
+
+ACCELERATION_AXES = ('x', 'y', 'z')
+"""Components of a point's acceleration, in the order of ``accel.linear`` x, y, z."""
 
 BRIDGE_WRENCH_FIELDS = {
     'split_force': ('force', 'y'),
@@ -163,12 +167,6 @@ def _stamped(message, stamp, frame_id):
     return message
 
 
-def _significant(statistics, name):
-    """Significant amplitude of response ``name`` (0 when the predictor omits it)."""
-    response = statistics.get(name)
-    return 0.0 if response is None else float(response.significant_amplitude)
-
-
 def motion_messages(prediction, stamp, frame_id, reuse=None):
     """
     Significant motion amplitudes as two ``Vector3Stamped``: translations and rotations.
@@ -181,10 +179,11 @@ def motion_messages(prediction, stamp, frame_id, reuse=None):
     translation, rotation = reuse or (Vector3Stamped(), Vector3Stamped())
     _stamped(translation, stamp, frame_id)
     _stamped(rotation, stamp, frame_id)
-    translation.vector.x, translation.vector.y, translation.vector.z = (
-        _significant(prediction.motions, name) for name in MOTION_TRANSLATIONS)
-    rotation.vector.x, rotation.vector.y, rotation.vector.z = (
-        _significant(prediction.motions, name) for name in MOTION_ROTATIONS)
+    # 0 where the predictor omits a response (surge)
+    translation.vector.x, translation.vector.y, translation.vector.z = significant_amplitudes(
+        prediction.motions, MOTION_TRANSLATIONS)
+    rotation.vector.x, rotation.vector.y, rotation.vector.z = significant_amplitudes(
+        prediction.motions, MOTION_ROTATIONS)
     return translation, rotation
 
 
@@ -201,7 +200,7 @@ def acceleration_messages(prediction, stamp, frame_id, reuse=None):
     for point, components in prediction.accelerations.items():
         message = _stamped(reuse.get(point) or AccelStamped(), stamp, frame_id)
         linear = message.accel.linear
-        linear.x, linear.y, linear.z = (_significant(components, axis) for axis in 'xyz')
+        linear.x, linear.y, linear.z = significant_amplitudes(components, ACCELERATION_AXES)
         messages[point] = message
     return messages
 
@@ -209,8 +208,8 @@ def acceleration_messages(prediction, stamp, frame_id, reuse=None):
 def _wrench(loads, fields, stamp, frame_id, message=None):
     """Fill a ``WrenchStamped`` with the significant load of each name in ``fields``."""
     message = _stamped(message or WrenchStamped(), stamp, frame_id)
-    for name, (part, axis) in fields.items():
-        setattr(getattr(message.wrench, part), axis, _significant(loads, name))
+    for (part, axis), value in zip(fields.values(), significant_amplitudes(loads, fields)):
+        setattr(getattr(message.wrench, part), axis, value)
     return message
 
 

@@ -403,7 +403,7 @@ class PredictorNode(Node):
         self._publish_prediction(prediction)
         # /diagnostics follows the timer, except that a change of any level is told at once
         fresh_levels = (DiagnosticStatus.OK,) * len(INPUT_NAMES) + tuple(
-            messages.LEVEL_NAMES[check.level] for check in prediction.checks)
+            messages.LEVEL_NAMES[level] for level in prediction.check_levels)
         if fresh_levels != self._published_levels:
             self._publish_diagnostics()
 

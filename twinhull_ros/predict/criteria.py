@@ -80,11 +80,17 @@ class CriterionCheck:
     description: str
 
 
+def level_bounds(warning_ratio=DEFAULT_WARNING_RATIO):
+    """(WARN from, ERROR from): the ratios at which the levels start, tolerance included."""
+    return warning_ratio * (1.0 - RATIO_TOLERANCE), 1.0 - RATIO_TOLERANCE
+
+
 def level_for_ratio(ratio, warning_ratio=DEFAULT_WARNING_RATIO):
     """Level of a ratio value/limit: OK below ``warning_ratio``, WARN below 1, else ERROR."""
-    if ratio < warning_ratio * (1.0 - RATIO_TOLERANCE):
+    warn_from, error_from = level_bounds(warning_ratio)
+    if ratio < warn_from:
         return LEVEL_OK
-    if ratio < 1.0 - RATIO_TOLERANCE:
+    if ratio < error_from:
         return LEVEL_WARN
     # also NaN: an unknown value is treated as over the limit
     return LEVEL_ERROR

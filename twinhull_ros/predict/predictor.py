@@ -28,7 +28,8 @@ neglected as in the database):
 """
 
 import bisect
-from dataclasses import dataclass, field, fields
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
 import math
 import numbers
 
@@ -88,13 +89,24 @@ def _encounter_expansion():
     return expansion.reshape(_SPEED_FACTOR_ORDERS.size, -1)
 
 
-_SINGLE_TABLE = np.ones(1)
-"""Speed interpolation weights of a database with one speed."""
+_NOTHING_VALIDATED = object()
+"""Marks a predictor that has not validated a sea state yet (None is a bad input)."""
 
 FULL_CIRCLE_RAD = 2.0 * math.pi
 """One turn [rad]."""
 
 _ENCOUNTER_EXPANSION = _encounter_expansion()
+
+_MOMENT_EXPANSION = _ENCOUNTER_EXPANSION.reshape(
+    _SPEED_FACTOR_ORDERS.size, len(MOMENT_ORDERS), len(FREQUENCY_POWERS))
+"""(5, 3, P): the same table, E[d, n, p] = C(n, d) where p = n + d."""
+
+EXTRA_WINDOW_HEADINGS = 4
+"""
+A spread sea's heading window spans at most B + 4 database headings (its directions lie
+within ±π: at most B + 1 steps between the lowest and highest neighbouring heading, plus
+the upper neighbours of a shifted window); the repeated heading axis is that much longer
+than 2B, so no window wraps."""
 
 NEGLIGIBLE_ENERGY_LOSS_FRACTION = 0.99
 """Above this share of the sea inside the database frequencies the message is plain 'ok'."""
@@ -132,10 +144,204 @@ class ResponseStatistics:
     unit: str
 
 
-_STATISTICS_FIELDS = tuple(item.name for item in fields(ResponseStatistics))
-RMS, MOST_PROBABLE_MAXIMUM = _STATISTICS_FIELDS.index('rms'), _STATISTICS_FIELDS.index(
-    'most_probable_maximum')
-"""Positions of the statistics that criteria check in a ResponseStatistics row."""
+RMS, MOST_PROBABLE_MAXIMUM, SLAMMING_PROBABILITY = 'rms', 'most_probable_maximum', 'slamming'
+"""What a criterion checks: a response's RMS or most probable maximum, or a point's
+slamming probability."""
+
+
+def _fast_instance(cls, values):
+    """
+    Return a frozen dataclass instance of ``cls`` filled from the dict ``values`` at once.
+
+    The generated ``__init__`` costs about 2 µs per object in per-field ``__setattr__``
+    calls; the result is an ordinary instance (fields, equality, hash, repr).
+    """
+    item = object.__new__(cls)
+    object.__setattr__(item, '__dict__', values)
+    return item
+
+
+class _ResponseTable:
+    """
+    The statistics of every response of one prediction: m0, m2, m4, RMS as lists.
+
+    ``ResponseStatistics`` objects (with the period and the most probable maximum) are
+    built on first access only: an update computes what its criteria and outputs need,
+    while most callers read a few objects (the node reads the significant amplitudes and
+    the criterion levels).
+    """
+
+    __slots__ = ('_m0', '_m2', '_moments', '_rms', '_exposure_time_s', '_units', '_items',
+                 '_significant')
+
+    def __init__(self, m0, m2, moments, rms, exposure_time_s, units):
+        self._m0 = m0
+        self._m2 = m2
+        self._moments = moments
+        self._rms = rms
+        self._exposure_time_s = exposure_time_s
+        self._units = units
+        self._items = None
+        self._significant = None
+
+    def item(self, row):
+        """Return the ResponseStatistics of response ``row`` (built once)."""
+        items = self._items
+        if items is None:
+            items = self._items = [None] * len(self._units)
+        item = items[row]
+        if item is None:
+            m0, m2, root = self._m0[row], self._m2[row], self._rms[row]
+            item = items[row] = _fast_instance(ResponseStatistics, {
+                'm0': m0, 'm2': m2, 'm4': float(self._moments[2, row]), 'rms': root,
+                'significant_amplitude': statistics.SIGNIFICANT_AMPLITUDE_FACTOR * root,
+                'zero_crossing_period_s': statistics.zero_crossing_period_s(m0, m2),
+                'most_probable_maximum': statistics.most_probable_maximum_value(
+                    m0, m2, self._exposure_time_s),
+                'unit': self._units[row]})
+        return item
+
+    def significant(self):
+        """Return the significant amplitudes of every response as a list of floats."""
+        if self._significant is None:
+            factor = statistics.SIGNIFICANT_AMPLITUDE_FACTOR
+            self._significant = [factor * root for root in self._rms]
+        return self._significant
+
+
+class ResponseView(Mapping):
+    """
+    Read-only mapping name → ResponseStatistics over one prediction's response table.
+
+    Equal to a dict with the same items; each value is built on first access.
+    """
+
+    __slots__ = ('_table', '_rows')
+
+    def __init__(self, table, rows):
+        self._table = table
+        self._rows = rows
+
+    def __getitem__(self, name):
+        """Return the statistics of response ``name``."""
+        return self._table.item(self._rows[name])
+
+    def __contains__(self, name):
+        """Tell whether the view holds ``name`` (without building its statistics)."""
+        return name in self._rows
+
+    def __iter__(self):
+        """Iterate over the names, in output order."""
+        return iter(self._rows)
+
+    def __len__(self):
+        """Return the number of responses."""
+        return len(self._rows)
+
+    def __repr__(self):
+        """Represent as the equal dict."""
+        return repr(dict(self.items()))
+
+    def significant_amplitudes(self, names):
+        """Significant amplitudes of ``names`` (0 for a name not held), without objects."""
+        significant, rows = self._table.significant(), self._rows
+        return [significant[rows[name]] if name in rows else 0.0 for name in names]
+
+
+class PointView(Mapping):
+    """Read-only mapping point name → ResponseView of its acceleration components."""
+
+    __slots__ = ('_table', '_rows')
+
+    def __init__(self, table, rows):
+        self._table = table
+        self._rows = rows
+
+    def __getitem__(self, point):
+        """Return the ResponseView {'x', 'y', 'z'} of ``point``."""
+        return ResponseView(self._table, self._rows[point])
+
+    def __contains__(self, point):
+        """Tell whether ``point`` is a monitoring point of the prediction."""
+        return point in self._rows
+
+    def __iter__(self):
+        """Iterate over the point names, profile order."""
+        return iter(self._rows)
+
+    def __len__(self):
+        """Return the number of points."""
+        return len(self._rows)
+
+    def __repr__(self):
+        """Represent as the equal dict of dicts."""
+        return repr({point: dict(view.items()) for point, view in self.items()})
+
+
+def significant_amplitudes(responses, names):
+    """
+    Significant amplitudes of ``names`` in a mapping name → ResponseStatistics.
+
+    0 for a name the mapping does not hold. A ``ResponseView`` answers without building
+    its statistics objects; any other mapping (e.g. a dict) is read item by item.
+    """
+    fast = getattr(responses, 'significant_amplitudes', None)
+    if fast is not None:
+        return fast(names)
+    return [0.0 if responses.get(name) is None else float(
+        responses[name].significant_amplitude) for name in names]
+
+
+class CheckSequence(Sequence):
+    """
+    The criterion checks of one prediction, profile order; equal to the tuple of them.
+
+    ``levels`` is there at once; the CriterionCheck objects are built on first access.
+    """
+
+    __slots__ = ('_specs', '_values', '_ratios', 'levels', '_checks')
+
+    def __init__(self, specs, values, ratios, levels):
+        self._specs = specs
+        self._values = values
+        self._ratios = ratios
+        self.levels = levels
+        self._checks = None
+
+    def _built(self):
+        """Return the tuple of CriterionCheck (built once)."""
+        if self._checks is None:
+            self._checks = tuple(
+                _fast_instance(criteria.CriterionCheck, {
+                    'name': name, 'value': value, 'limit': limit, 'ratio': ratio,
+                    'level': level, 'unit': unit, 'description': text})
+                for (name, _, _, limit, unit, text), value, ratio, level in zip(
+                    self._specs, self._values, self._ratios, self.levels))
+        return self._checks
+
+    def __getitem__(self, index):
+        """Return check ``index`` (or a tuple for a slice)."""
+        return self._built()[index]
+
+    def __iter__(self):
+        """Iterate over the checks."""
+        return iter(self._built())
+
+    def __len__(self):
+        """Return the number of checks."""
+        return len(self.levels)
+
+    def __eq__(self, other):
+        """Equal to any sequence of the same checks (a tuple in particular)."""
+        if not isinstance(other, Sequence) or isinstance(other, str):
+            return NotImplemented
+        return self._built() == tuple(other)
+
+    __hash__ = None
+
+    def __repr__(self):
+        """Represent as the equal tuple."""
+        return repr(self._built())
 
 
 @dataclass(frozen=True)
@@ -150,19 +356,22 @@ class Prediction:
         is empty, and ``message`` says why.
     message : str
         'ok', a note (e.g. the share of the sea outside the database), or the reason.
-    motions : dict str → ResponseStatistics
-        'sway', 'heave' [m], 'roll', 'pitch', 'yaw' [rad] at G.
-    accelerations : dict str → dict str → ResponseStatistics
+    motions : mapping str → ResponseStatistics
+        'sway', 'heave' [m], 'roll', 'pitch', 'yaw' [rad] at G. From ``predict`` a
+        ``ResponseView`` (read-only, equal to the dict of the same items, objects built on
+        first access), as are the other mappings of statistics.
+    accelerations : mapping str → mapping str → ResponseStatistics
         Point name → {'x', 'y', 'z'} [m/s²] (accelerometer reading, see module docstring).
-    relative_motions : dict str → ResponseStatistics
+    relative_motions : mapping str → ResponseStatistics
         Point name → wave elevation relative to the cross-deck underside [m] (points with
         an air gap only).
     slamming_probability : dict str → float
         Point name → probability of wet-deck slamming per encounter cycle.
-    loads : dict str → ResponseStatistics
+    loads : mapping str → ResponseStatistics
         ``rao.database.LOAD_NAMES`` present in the database [N, N·m].
-    checks : tuple of CriterionCheck
-        One per configured criterion, in profile order.
+    checks : sequence of CriterionCheck
+        One per configured criterion, in profile order (from ``predict`` a
+        ``CheckSequence``, equal to the tuple of the same checks).
     inputs : dict
         'speed_m_s', 'beta_rad' (wrapped to [0, 2π)), 'sea_state', 'energy_fraction'
         (share of the sea's m0 inside the database frequencies; NaN if not evaluated).
@@ -178,6 +387,12 @@ class Prediction:
     loads: dict = field(default_factory=dict)
     checks: tuple = ()
     inputs: dict = field(default_factory=dict)
+
+    @property
+    def check_levels(self):
+        """Level ('OK', 'WARN', 'ERROR') of every check, in order, without building them."""
+        levels = getattr(self.checks, 'levels', None)
+        return levels if levels is not None else tuple(check.level for check in self.checks)
 
 
 # ----------------------------------------------------------------------------- profile
@@ -527,13 +742,19 @@ class Predictor:
         transfer, self._layout = self._transfer_functions(database, profile)
         squared = np.abs(transfer) ** 2                                # (U, B, R, W)
         self._response_count = squared.shape[2]
+        # entries of one speed table's terms: powers d × moments (m0, m2, m4) × responses
+        self._table_size = (_SPEED_FACTOR_ORDERS.size * len(MOMENT_ORDERS)
+                            * self._response_count)
         self._speed_count = squared.shape[0]
         # (B, W, U·R): contracted with the sea's energy times powers of ω once per sea state
         self._tables = np.ascontiguousarray(squared.transpose(1, 3, 0, 2)).reshape(
             heading.size, self._omega.size, -1)
-        # heading windows up to 2B + 1 long never wrap in the repeated heading axis
-        self._extended_headings = np.arange(2 * heading.size + 1) % heading.size
-        self._cos_heading = np.cos(heading[self._extended_headings])
+        # heading windows up to B + EXTRA_WINDOW_HEADINGS long never wrap in this axis
+        self._extended_headings = np.arange(
+            2 * heading.size + EXTRA_WINDOW_HEADINGS) % heading.size
+        # cos^d β of each heading, d = 0..4: with (−U/g)^d the powers of −a = −U cos β / g
+        self._cos_powers = np.cos(heading)[:, None] ** _SPEED_FACTOR_ORDERS[None, :]
+        self._validated_sea_state = _NOTHING_VALIDATED
         self._omega_powers = self._omega[None, :] ** np.array(FREQUENCY_POWERS,
                                                               dtype=float)[:, None]
         self._spectrum = spectra.GridSpectrum(self._omega)
@@ -589,7 +810,7 @@ class Predictor:
         return np.stack(rows, axis=2), layout
 
     def _prepare_checks(self, database):
-        """Precompute (name, response row, statistic, limit, unit, description) per check."""
+        """Precompute (name, statistic, row or point index, limit, unit, description)."""
         profile = self._profile
         g = criteria.STANDARD_GRAVITY_M_S2
         motion_rows = dict(self._layout.motions)
@@ -622,7 +843,7 @@ class Predictor:
                               'm/s^2', f'RMS lateral acceleration incl. g*roll at '
                               f'{point.name} (limit {limit / g:.3g} g)'))
             if point.slamming_probability_limit is not None:
-                specs.append((f'{point.name}.slamming_probability', None,
+                specs.append((f'{point.name}.slamming_probability', SLAMMING_PROBABILITY,
                               slamming_index[point.name], point.slamming_probability_limit, '1',
                               f'wet-deck slamming probability per cycle at {point.name} '
                               f'(air gap {point.air_gap_m:.3g} m)'))
@@ -635,6 +856,16 @@ class Predictor:
                           f'most probable maximum {load} in {profile.exposure_time_s:g} s '
                           f'against the design load'))
         self._check_specs = tuple(specs)
+        self._check_sources = tuple((statistic, index, limit)
+                                    for _, statistic, index, limit, _, _ in specs)
+        self._level_bounds = criteria.level_bounds(profile.warning_ratio)
+        # the rows of each output mapping, shared by every prediction's views
+        layout = self._layout
+        self._motion_rows = dict(layout.motions)
+        self._load_rows = dict(layout.loads)
+        self._relative_motion_rows = dict(layout.relative_motions)
+        self._acceleration_rows = {point: dict(zip(ACCELERATION_AXES, rows))
+                                   for point, rows in layout.accelerations}
 
     # -- API -----------------------------------------------------------------------------
 
@@ -661,10 +892,14 @@ class Predictor:
 
     def _check_inputs(self, sea_state, speed_m_s, beta_rad):
         """Reason why the inputs cannot be used, or None."""
-        try:
-            spectra.validate_sea_state(sea_state)
-        except ValueError as error:
-            return f'invalid sea state: {error}'
+        # a SeaState is immutable: the object validated last time needs no second look
+        # (the node passes the same one with every navigation update)
+        if sea_state is not self._validated_sea_state:
+            try:
+                spectra.validate_sea_state(sea_state)
+            except ValueError as error:
+                return f'invalid sea state: {error}'
+            self._validated_sea_state = sea_state
         low, high = self._speed_range
         if not _is_real(speed_m_s) or not math.isfinite(speed_m_s):
             return f'invalid speed {speed_m_s!r} m/s: not a finite number'
@@ -675,51 +910,88 @@ class Predictor:
             return f'invalid wave heading beta {beta_rad!r} rad: not a finite number'
         return None
 
-    def _speed_blend(self, speed_m_s):
-        """(first table index, table count, weights) of the linear speed interpolation."""
+    def _speed_coefficients(self, speed_m_s):
+        """
+        (first table index, table count, coefficients) of the speed in the moments.
+
+        The coefficients are w_k (−U/g)^d for the k = 1 or 2 database speeds of the linear
+        interpolation (weights w_k) and d = 0..4, index 5k + d: the powers of
+        −a = −U cos β / g without the cos^d β, which the sea-state terms hold.
+        """
+        first = -speed_m_s / self._gravity
+        second = first * first
+        third, fourth = second * first, second * second
         speeds = self._speed_list
         if len(speeds) == 1:
-            return 0, 1, _SINGLE_TABLE
+            return 0, 1, np.array((1.0, first, second, third, fourth))
         index = bisect.bisect_right(speeds, speed_m_s) - 1
         index = min(max(index, 0), len(speeds) - 2)
-        fraction = (speed_m_s - speeds[index]) / (speeds[index + 1] - speeds[index])
-        fraction = min(max(fraction, 0.0), 1.0)
-        return index, 2, np.array((1.0 - fraction, fraction))
+        upper = (speed_m_s - speeds[index]) / (speeds[index + 1] - speeds[index])
+        upper = min(max(upper, 0.0), 1.0)
+        lower = 1.0 - upper
+        return index, 2, np.array((lower, lower * first, lower * second, lower * third,
+                                   lower * fourth, upper, upper * first, upper * second,
+                                   upper * third, upper * fourth))
 
     def _direction_weights(self, beta_rad, spreading_s):
         """
-        (first extended heading index, weight per heading of the window) of the sea.
+        (first extended heading index, weight per heading of the window, shape (L,)).
 
         Each quadrature direction's weight goes to its two neighbouring database headings
         by linear interpolation, which is the integral of D times the linear interpolant
-        of the tables in heading.
+        of the tables in heading. With the mean direction at heading position n + f
+        (n integer, 0 ≤ f < 1) the window weights are linear in f between the values of
+        f at which a direction crosses a database heading: ``_spreading_quadrature``
+        tabulates that piecewise-linear function exactly, so a call costs one search and
+        one multiply-add.
         """
+        position = (beta_rad - self._heading_origin) / self._heading_step
+        lower = math.floor(position)
+        fraction = position - lower
         if spreading_s is None:
-            position = (beta_rad - self._heading_origin) / self._heading_step
-            lower = math.floor(position)
-            fraction = position - lower
             return lower % self._heading_count, np.array((1.0 - fraction, fraction))
         quadrature = self._spreading.get(spreading_s)
         if quadrature is None:
             quadrature = self._spreading_quadrature(spreading_s)
-        offsets_in_steps, weights = quadrature
-        position = offsets_in_steps + (beta_rad - self._heading_origin) / self._heading_step
-        lower = np.floor(position)
-        upper_weights = (position - lower) * weights
-        base = int(lower[0])
-        local = (lower - base).astype(np.intp)
-        length = int(local[-1]) + 2
-        window = (np.bincount(local, weights - upper_weights, length)
-                  + np.bincount(local + 1, upper_weights, length))
-        return base % self._heading_count, window
+        first, breaks, constant, slope = quadrature
+        piece = bisect.bisect_right(breaks, fraction) - 1
+        window = slope[piece] * fraction
+        window += constant[piece]
+        return (lower + first) % self._heading_count, window
 
     def _spreading_quadrature(self, spreading_s):
-        """Cache and return the spreading quadrature: offsets in heading steps, weights."""
+        """
+        Cache and return a spreading's window: first index, breaks, constant, slope.
+
+        Direction q sits at o_q + f heading steps from heading n (o_q its offset in steps):
+        weight w_q (1 − t) on heading n + k_q and w_q t on n + k_q + 1, t = o_q + f − k_q,
+        k_q = ⌊o_q + f⌋. Between consecutive breaks (the f where some o_q + f is an
+        integer) every k_q is fixed, so the window is constant + slope · f there, both
+        (pieces, L); the window's headings are n + first ... n + first + L − 1.
+        """
         offsets, weights = spectra.spreading_directions(spreading_s,
                                                         self._profile.spreading_direction_count)
+        offsets_in_steps = offsets / self._heading_step
+        first = math.floor(offsets_in_steps[0])
+        length = math.floor(offsets_in_steps[-1]) + 3 - first
+        if length > self._heading_count + EXTRA_WINDOW_HEADINGS:
+            raise ValueError(f'spreading s = {spreading_s:g} spans more than the circle')
+        crossings = np.ceil(offsets_in_steps) - offsets_in_steps              # in [0, 1)
+        breaks = np.unique(np.concatenate(([0.0], crossings[crossings < 1.0])))
+        ends = np.append(breaks[1:], 1.0)
+        constant = np.zeros((breaks.size, length))
+        slope = np.zeros((breaks.size, length))
+        for piece, middle in enumerate(0.5 * (breaks + ends)):
+            below = np.floor(offsets_in_steps + middle)                       # k_q
+            index = (below - first).astype(np.intp)
+            # w (1 − (o + f − k)) on k and w (o + f − k) on k + 1, split into c + s·f
+            np.add.at(constant[piece], index, weights * (1.0 + below - offsets_in_steps))
+            np.add.at(slope[piece], index, -weights)
+            np.add.at(constant[piece], index + 1, weights * (offsets_in_steps - below))
+            np.add.at(slope[piece], index + 1, weights)
         if len(self._spreading) >= SPREADING_CACHE_SIZE:
             self._spreading.clear()
-        self._spreading[spreading_s] = (offsets / self._heading_step, weights)
+        self._spreading[spreading_s] = (first, breaks.tolist(), constant, slope)
         return self._spreading[spreading_s]
 
     def moments(self, sea_state, speed_m_s, beta_rad):
@@ -729,46 +1001,55 @@ class Predictor:
         m_n = Σ_β Σ_ω D Δβ S Δω |H|² ω_e^n, integrated over wave frequency (trapezoid on
         the database grid) and direction, with the encounter frequency at ``speed_m_s``;
         the |H|² tables are linear in speed between the database speeds. Because
-        ω_e = ω (1 − a ω) with a = U cos β / g, ω_e^n = Σ_d C(n, d) (−a)^d ω^{n+d}: the
-        frequency sums Σ_ω S Δω ω^p |H|² (p = 0, 2, ..., 8) depend on the sea state only
-        and are kept from one call to the next (``_sea_state_terms``); per call only the
-        direction weights and powers of a remain. No input validation (``predict`` does
-        it). Rows follow the internal layout.
+        ω_e = ω (1 − a ω) with a = U cos β / g, ω_e^n = Σ_d C(n, d) (−a)^d ω^{n+d}, so
+
+            m_n = Σ_k w_k Σ_d (−U/g)^d Σ_β D Δβ T[k, β, d, n],
+            T[k, β, d, n] = cos^d β Σ_p C(n, d) [p = n + d] Σ_ω S Δω ω^p |H(ω, β, U_k)|²,
+
+        where T depends on the sea state only and is kept from one call to the next
+        (``_sea_state_terms``). Per call: the direction weights of the window, one
+        product over the window's headings for both speed tables, and one over (k, d).
+        No input validation (``predict`` does it). Rows follow the internal layout.
         """
-        frequency_sums, energy_fraction = self._sea_state_terms(sea_state)
+        terms, energy_fraction = self._sea_state_terms(sea_state)
         start, window = self._direction_weights(beta_rad, sea_state.spreading_s)
-        stop = start + window.size
-        speed_factor = self._cos_heading[start:stop] * (speed_m_s / self._gravity)
-        powers = np.power.outer(-speed_factor, _SPEED_FACTOR_ORDERS)           # (b, d)
-        powers *= window[:, None]
-        coefficients = powers @ _ENCOUNTER_EXPANSION                            # (b, 3·P)
-        coefficients = coefficients.reshape(window.size, 3, -1).transpose(1, 0, 2)
-        first, count, blend = self._speed_blend(speed_m_s)
-        responses = self._response_count
-        sums = frequency_sums[start:stop, :, first:first + count]               # (b, P, 2, R)
-        moments = coefficients.reshape(3, -1) @ sums.reshape(-1, count * responses)
-        # (2,) @ (3, 2, R): the linear interpolation between the two speed tables
-        return blend @ moments.reshape(3, count, responses), energy_fraction
+        first, count, coefficients = self._speed_coefficients(speed_m_s)
+        # (b,) @ (b, U·5·3R): the heading window, every speed table (one plain
+        # matrix-vector product is cheaper than picking the two tables first)
+        window_terms = window @ terms[start:start + window.size]
+        # (k·5,) @ (k·5, 3R) of the k speed tables from ``first``: speed interpolation
+        # and the powers of −U/g together
+        block = self._table_size
+        moments = coefficients @ window_terms[first * block:(first + count) * block].reshape(
+            coefficients.size, -1)
+        return moments.reshape(len(MOMENT_ORDERS), -1), energy_fraction
 
     def _sea_state_terms(self, sea_state):
         """
-        Return the frequency sums (2B+1, P, U, R) of the sea state and its energy fraction.
+        Return the terms T (2B+4, U·5·3R) of the sea state and its energy fraction.
 
-        Σ_ω S(ω) Δω ω^p |H(ω, β, U_k)|² for p in ``FREQUENCY_POWERS``, on the repeated
-        heading axis, and the share of the sea's m0 inside the database frequencies. The
-        last sea state's values are kept: the sea state changes once per wave record
-        while speed and heading update at the navigation rate.
+        T[k, β, d, n, r] = cos^d β Σ_p C(n, d) [p = n + d] Σ_ω S(ω) Δω ω^p |H_r(ω, β, U_k)|²
+        (``moments``), on the repeated heading axis, and the share of the sea's m0 inside
+        the database frequencies. The last sea state's values are kept: the sea state
+        changes once per wave record while speed and heading update at the navigation
+        rate. They are kept for an equal sea state only (a SeaState is immutable: the same
+        object is equal).
         """
-        if sea_state == self._last_sea_state:
+        if sea_state is self._last_sea_state or sea_state == self._last_sea_state:
             return self._last_terms
         energy = self._spectrum.evaluate_sea_state(sea_state)
         energy *= self._frequency_weights
         wave_m0 = sea_state.significant_wave_height_m ** 2 / 16.0
         sums = (self._omega_powers * energy) @ self._tables                   # (B, P, U·R)
-        # (2B+1, P, U, R): a heading window at two speeds is one strided matrix
-        sums = sums[self._extended_headings].reshape(
-            self._extended_headings.size, len(FREQUENCY_POWERS), self._speed_count, -1)
-        self._last_terms = sums, float(energy.sum()) / wave_m0
+        # (d·n, P) @ (B, P, U·R) → (B, d, n, U, R): the binomial expansion, then cos^d β
+        terms = (_MOMENT_EXPANSION.reshape(-1, len(FREQUENCY_POWERS)) @ sums).reshape(
+            self._heading_count, _SPEED_FACTOR_ORDERS.size, len(MOMENT_ORDERS),
+            self._speed_count, self._response_count)
+        terms *= self._cos_powers[:, :, None, None, None]
+        # (2B+4, U·d·n·R): a heading window is one contiguous block of rows
+        terms = terms.transpose(0, 3, 1, 2, 4)[self._extended_headings].reshape(
+            self._extended_headings.size, -1)
+        self._last_terms = terms, float(energy.sum()) / wave_m0
         self._last_sea_state = sea_state
         return self._last_terms
 
@@ -816,53 +1097,48 @@ class Predictor:
     # -- output ----------------------------------------------------------------------
 
     def _assemble(self, moments, sea_state, speed_m_s, beta_rad, energy_fraction):
-        """Turn the (3, R) moments into the Prediction with its checks."""
-        table = statistics.response_statistics(moments, self._profile.exposure_time_s)
-        columns = table.T.tolist()
-        layout = self._layout
-        new, assign = object.__new__, object.__setattr__
-        responses = []
-        for (m0, m2, m4, root, significant, period, maximum), unit in zip(columns,
-                                                                          layout.units):
-            # frozen dataclasses filled in one step: their generated __init__ costs about
-            # 2 µs per object in per-field __setattr__ calls, and an update builds about
-            # forty; the result is an ordinary instance (fields, equality, repr)
-            item = new(ResponseStatistics)
-            assign(item, '__dict__', {
-                'm0': m0, 'm2': m2, 'm4': m4, 'rms': root, 'significant_amplitude': significant,
-                'zero_crossing_period_s': period, 'most_probable_maximum': maximum,
-                'unit': unit})
-            responses.append(item)
+        """
+        Turn the (3, R) moments into the Prediction with its checks.
+
+        Every statistic is computed here as arrays; the per-response and per-check objects
+        of the result are built when a caller first reads them (``ResponseView``,
+        ``CheckSequence``), so an update builds a handful of Python objects, not fifty.
+        """
+        exposure_time_s = self._profile.exposure_time_s
+        # the only array passes: clip round-off below 0, RMS; the rest is a few scalars
+        clipped = np.maximum(moments[0], 0.0)
+        m0, m2, rms = clipped.tolist(), moments[1].tolist(), np.sqrt(clipped).tolist()
         threshold = self._profile.slamming_threshold_velocity_m_s
-        slamming = [statistics.slamming_probability(gap, columns[row][0], threshold,
-                                                    columns[row][1])
+        slamming = [statistics.slamming_probability(gap, m0[row], threshold, m2[row])
                     for gap, row in zip(self._air_gaps, self._relative_rows)]
-        checks = []
-        warning_ratio = self._profile.warning_ratio
-        level = criteria.level_for_ratio
-        for name, statistic, index, limit, unit, text in self._check_specs:
-            value = slamming[index] if statistic is None else columns[index][statistic]
+        values, ratios, levels = [], [], []
+        warn_from, error_from = self._level_bounds
+        for statistic, index, limit in self._check_sources:
+            if statistic is RMS:
+                value = rms[index]
+            elif statistic is SLAMMING_PROBABILITY:
+                value = slamming[index]
+            else:
+                value = statistics.most_probable_maximum_value(m0[index], m2[index],
+                                                               exposure_time_s)
             ratio = value / limit
-            check = new(criteria.CriterionCheck)
-            assign(check, '__dict__', {
-                'name': name, 'value': value, 'limit': limit, 'ratio': ratio,
-                'level': level(ratio, warning_ratio), 'unit': unit, 'description': text})
-            checks.append(check)
-        prediction = new(Prediction)
-        assign(prediction, '__dict__', {
+            values.append(value)
+            ratios.append(ratio)
+            # criteria.level_for_ratio inline (NaN compares False: ERROR)
+            levels.append(criteria.LEVEL_OK if ratio < warn_from else criteria.LEVEL_WARN
+                          if ratio < error_from else criteria.LEVEL_ERROR)
+        table = _ResponseTable(m0, m2, moments, rms, exposure_time_s, self._layout.units)
+        return _fast_instance(Prediction, {
             'ok': True,
             'message': self._note(energy_fraction),
-            'motions': {name: responses[row] for name, row in layout.motions},
-            'accelerations': {point: {'x': responses[x], 'y': responses[y], 'z': responses[z]}
-                              for point, (x, y, z) in layout.accelerations},
-            'relative_motions': {point: responses[row]
-                                 for point, row in layout.relative_motions},
+            'motions': ResponseView(table, self._motion_rows),
+            'accelerations': PointView(table, self._acceleration_rows),
+            'relative_motions': ResponseView(table, self._relative_motion_rows),
             'slamming_probability': dict(zip(self._relative_points, slamming)),
-            'loads': {name: responses[row] for name, row in layout.loads},
-            'checks': tuple(checks),
+            'loads': ResponseView(table, self._load_rows),
+            'checks': CheckSequence(self._check_specs, values, ratios, tuple(levels)),
             'inputs': {'speed_m_s': speed_m_s, 'beta_rad': beta_rad, 'sea_state': sea_state,
                        'energy_fraction': energy_fraction}})
-        return prediction
 
     def _note(self, energy_fraction):
         """Say 'ok', or note the share of the sea outside the database frequencies."""

@@ -195,6 +195,33 @@ def response_statistics(moments, exposure_time_s):
     return table
 
 
+def zero_crossing_period_s(m0, m2):
+    """
+    T_z = 2π √(m0/m2) [s] of one response (Python floats), as ``response_statistics``.
+
+    inf where m0 ≤ 0 or m2 ≤ 0 (no oscillation to count).
+    """
+    if m0 <= 0.0:
+        return math.inf
+    rate = math.sqrt(m2 / m0) if m2 > 0.0 else 0.0
+    return 2.0 * math.pi / rate if rate > 0.0 else math.inf
+
+
+def most_probable_maximum_value(m0, m2, exposure_time_s):
+    """
+    Most probable maximum √(2 m0 ln N) of one response (Python floats) [unit].
+
+    The scalar form of ``most_probable_maximum`` (N = T/T_z; √m0 when N < √e; 0 for
+    m0 ≤ 0), for the few values one prediction update checks, where numpy calls cost
+    more than the arithmetic.
+    """
+    if m0 <= 0.0:
+        return 0.0
+    # max(2 ln N, 1) = ln max(N², e), which also covers N < 1 (and m2 ≤ 0: no cycles)
+    squared_cycles = m2 / m0 * (exposure_time_s / (2.0 * math.pi)) ** 2
+    return math.sqrt(m0 * math.log(max(squared_cycles, math.e)))
+
+
 def exceedance_probability(level, m0):
     """
     Probability that one response amplitude (peak) exceeds ``level``: exp(−a²/(2 m0)).
