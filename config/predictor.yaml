@@ -26,3 +26,7 @@
     # 'north': wave_from_deg in the sea state is true, clockwise from north; the heading
     # comes from odometry. 'bow': wave_from_deg is clockwise from the bow (TwistStamped).
     wave_direction_reference: north
+    # Executor of the predictor executable: 'events' (rclpy.experimental.EventsExecutor:
+    # about half the CPU per message; falls back to 'single_threaded' with a warning where
+    # it is unavailable) or 'single_threaded' (the classic SingleThreadedExecutor).
+    executor: events

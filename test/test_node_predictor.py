@@ -23,6 +23,7 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from std_msgs.msg import Float64MultiArray
 
+from twinhull_ros.node.lifecycle import EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, make_executor
 from twinhull_ros.node.predictor_node import HOLDING_NOTE, LATCHED_QOS, PredictorNode
 from twinhull_ros.predict.navigation import relative_wave_heading_rad
 from twinhull_ros.predict.predictor import Predictor, profile_from_mapping
@@ -144,7 +145,8 @@ class GraphPeer(Node):
 class Rig:
     """A predictor node, a tester node and one executor spinning both."""
 
-    def __init__(self, context, parameters=(), predictor=None):
+    def __init__(self, context, parameters=(), predictor=None,
+                 executor_kind=EXECUTOR_SINGLE_THREADED):
         self.predictor = predictor or synthetic_predictor()
         # every input gives its prediction at once unless a test sets a rate limit
         values = dict((('max_output_rate_hz', 0.0),) + tuple(parameters))
@@ -152,7 +154,8 @@ class Rig:
         self.node = PredictorNode(predictor=self.predictor, context=context,
                                   parameter_overrides=overrides)
         self.tester = GraphPeer(context)
-        self.executor = SingleThreadedExecutor(context=context)
+        self.executor, used = make_executor(executor_kind, context=context)
+        assert used == executor_kind, f'{executor_kind} executor unavailable'
         self.executor.add_node(self.node)
         self.executor.add_node(self.tester)
         assert self.spin_until(lambda: all(
@@ -193,12 +196,13 @@ class Rig:
         self.node.destroy_node()
 
 
-@pytest.fixture
-def rig_factory(ros_context):
-    """Make Rigs in the test's Context; destroy them afterwards."""
+@pytest.fixture(params=EXECUTOR_KINDS)
+def rig_factory(ros_context, request):
+    """Make Rigs in the test's Context, in each executor the node runs in; destroy them."""
     rigs = []
 
     def make(**options):
+        options.setdefault('executor_kind', request.param)
         rigs.append(Rig(ros_context, **options))
         return rigs[-1]
     yield make

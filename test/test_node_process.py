@@ -82,9 +82,10 @@ def file_arguments(files, database=None):
             '-p', f'profile_path:={files["profile"]}']
 
 
+@pytest.mark.parametrize('executor', ['events', 'single_threaded'])
 @pytest.mark.parametrize('signal_number', [signal.SIGINT, signal.SIGTERM])
-def test_clean_exit_on_signal(files, signal_number):
-    child = Child(file_arguments(files))
+def test_clean_exit_on_signal(files, signal_number, executor):
+    child = Child(file_arguments(files) + ['-p', f'executor:={executor}'])
     ready = wait_until(lambda: 'ready' in child.output or child.process.poll() is not None,
                        START_TIMEOUT_S)
     assert ready and child.process.poll() is None, child.output
@@ -117,4 +118,11 @@ def test_invalid_parameter_file_is_a_clear_start_up_error(files):
     child = Child(file_arguments(files) + ['--params-file', str(path)])
     assert child.wait() == 1, child.output
     assert "must be one of ('north', 'bow')" in child.output
+    assert 'Traceback' not in child.output
+
+
+def test_unknown_executor_is_a_clear_start_up_error(files):
+    child = Child(file_arguments(files) + ['-p', 'executor:=multi'])
+    assert child.wait() == 1, child.output
+    assert "executor must be one of ('events', 'single_threaded')" in child.output
     assert 'Traceback' not in child.output

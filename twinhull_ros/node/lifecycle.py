@@ -1,7 +1,7 @@
 # Copyright 2026 The twinhull_ros developers
 # SPDX-License-Identifier: Apache-2.0
 """
-What every executable of the package shares: shipped files, latched QoS, a clean stop.
+What every executable of the package shares: shipped files, latched QoS, a clean stop, executors.
 
 The predictor, player and monitor each stop on SIGINT/SIGTERM with exit status 0; the
 exceptions that mean "stop" and the shutdown race are handled here once.
@@ -12,7 +12,7 @@ import pathlib
 import sys
 
 import rclpy
-from rclpy.executors import ExternalShutdownException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.impl.implementation_singleton import rclpy_implementation
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
@@ -45,6 +45,63 @@ def clean_stop():
     except SHUTDOWN_RACE_ERRORS:
         if rclpy.ok():
             raise
+
+
+EXECUTOR_EVENTS = 'events'
+EXECUTOR_SINGLE_THREADED = 'single_threaded'
+EXECUTOR_KINDS = (EXECUTOR_EVENTS, EXECUTOR_SINGLE_THREADED)
+"""
+Executors a node can spin in. 'events': ``rclpy.experimental.EventsExecutor`` (Jazzy),
+whose C++ event queue wakes up for each ready entity instead of rebuilding a wait set of
+every subscription, publisher event, timer and service on each wake-up as
+``SingleThreadedExecutor`` does; about half the CPU per message here
+(bench/bench_node_latency.py). 'single_threaded': the classic executor."""
+
+EXECUTOR_FALLBACK_ERRORS = (ImportError, AttributeError, RuntimeError, TypeError)
+"""What a missing or failing EventsExecutor raises (older rclpy, a broken build)."""
+
+
+def make_executor(kind=EXECUTOR_EVENTS, context=None, warn=None):
+    """
+    Return (executor, kind used) for ``kind`` in ``EXECUTOR_KINDS``.
+
+    An EventsExecutor that cannot be imported or built gives a SingleThreadedExecutor
+    instead, and ``warn`` (a callable taking a message), if given, says why.
+    """
+    if kind not in EXECUTOR_KINDS:
+        raise ValueError(f'executor must be one of {EXECUTOR_KINDS}, not {kind!r}')
+    if kind == EXECUTOR_EVENTS:
+        try:
+            from rclpy.experimental import EventsExecutor
+            return EventsExecutor(context=context), EXECUTOR_EVENTS
+        except EXECUTOR_FALLBACK_ERRORS as error:
+            if warn is not None:
+                warn(f'EventsExecutor unavailable ({type(error).__name__}: {error}); '
+                     'using SingleThreadedExecutor')
+    return SingleThreadedExecutor(context=context), EXECUTOR_SINGLE_THREADED
+
+
+EVENTS_SPIN_STEP_S = 0.5
+"""
+Longest wait of one ``EventsExecutor.spin_once`` in ``spin`` [s]: its ``spin()`` stays in
+C++ through SIGINT/SIGTERM (rclpy Jazzy), so the loop returns to Python this often to
+let a signal stop it (a stop takes at most this long)."""
+
+
+def spin(executor, kind):
+    """
+    Spin ``executor`` of ``kind`` until SIGINT/SIGTERM (which raise ``STOP_SIGNALS``).
+
+    A SingleThreadedExecutor spins as usual; an EventsExecutor in ``spin_once`` steps
+    that wait at most ``EVENTS_SPIN_STEP_S`` for an event.
+    """
+    if kind != EXECUTOR_EVENTS:
+        executor.spin()
+        return
+    context = executor.context
+    while context.ok():
+        executor.spin_once(timeout_sec=EVENTS_SPIN_STEP_S)
+    raise ExternalShutdownException()
 
 
 def shipped_file(relative_path):

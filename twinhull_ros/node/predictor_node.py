@@ -22,14 +22,14 @@ from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParam
 import rclpy
 from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray
 
 from twinhull_ros.node import messages
 from twinhull_ros.node.lifecycle import (
-    clean_stop, LATCHED_QOS, shipped_file)
+    clean_stop, EXECUTOR_EVENTS, EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, LATCHED_QOS,
+    make_executor, shipped_file, spin)
 from twinhull_ros.predict.navigation import relative_wave_heading_rad
 from twinhull_ros.predict.predictor import load_profile, Predictor
 from twinhull_ros.rao.database import load_database
@@ -134,6 +134,11 @@ PARAMETERS = {
     'wave_direction_reference': ('north', _descriptor(
         "wave_from_deg reference: 'north' (true; heading from odometry) or 'bow' "
         '(clockwise from the bow; for speed-only TwistStamped users)')),
+    'executor': (EXECUTOR_EVENTS, _descriptor(
+        "executor of the predictor executable: 'events' (rclpy.experimental."
+        "EventsExecutor, the cheapest wake-ups; falls back to 'single_threaded' with a "
+        "warning where it is unavailable) or 'single_threaded' (SingleThreadedExecutor)",
+        read_only=True)),
 }
 """Every parameter: name -> (default, descriptor)."""
 
@@ -144,6 +149,8 @@ def _validate_parameter(parameter):
             parameter.value not in WAVE_DIRECTION_REFERENCES):
         return (f'wave_direction_reference must be one of {WAVE_DIRECTION_REFERENCES}, '
                 f'not {parameter.value!r}')
+    if parameter.name == 'executor' and parameter.value not in EXECUTOR_KINDS:
+        return f'executor must be one of {EXECUTOR_KINDS}, not {parameter.value!r}'
     if parameter.name == 'frame_id' and not str(parameter.value).strip():
         return 'frame_id must not be empty'
     return ''
@@ -548,14 +555,18 @@ def main(args=None):
         # a signal while loading or publishing is a stop, unless the context is still up
         with clean_stop():
             # the executor first: a signal during the slow start-up then finds it complete
-            executor = SingleThreadedExecutor()
+            logger = rclpy.logging.get_logger(NODE_NAME)
+            executor, kind = make_executor(EXECUTOR_EVENTS, warn=logger.warning)
             try:
                 node = PredictorNode()
             except STARTUP_ERRORS as error:
-                rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {error}')
+                logger.fatal(f'cannot start: {error}')
                 return EXIT_STARTUP_FAILURE
+            if node.get_parameter('executor').value == EXECUTOR_SINGLE_THREADED != kind:
+                executor.shutdown()
+                executor, kind = make_executor(EXECUTOR_SINGLE_THREADED)
             executor.add_node(node)
-            executor.spin()
+            spin(executor, kind)
     finally:
         if node is not None:
             node.destroy_node()
