@@ -4,15 +4,27 @@
 Benchmark of the node ``predictor``: latency against a bare rclpy echo, CPU share, memory.
 
 1. End-to-end latency: odometry published by a driver node -> the predictor's prediction
-   -> the last output message (midship loads) received by the driver; against a bare echo
-   node (odometry in, one Float64MultiArray out) measured in the same run with the same
-   driver, interleaved. Twice: all nodes in one process and one SingleThreadedExecutor,
-   and as deployed, the predictor and the echo each in its own process. Goal: median
-   ratio <= 1.5.
+   -> the LAST of its output messages (midship loads) received by the driver; against a
+   bare echo node (odometry in, one Float64MultiArray out) measured in the same run with
+   the same driver, interleaved. Goal: median ratio <= 1.5.
+   a. All nodes in one process and one executor, once with SingleThreadedExecutor (the
+      rclpy default) and once with EventsExecutor: predictor and echo always share the
+      executor, so each ratio compares like with like.
+   b. As deployed, each in its own process: the predictor with its shipped executor
+      (parameter ``executor``, default EventsExecutor) against two echo processes, one
+      spinning SingleThreadedExecutor (the default of ``rclpy.spin``) and one spinning
+      EventsExecutor; and the predictor with ``executor: single_threaded`` against the
+      same two, for comparison. The driver always spins SingleThreadedExecutor.
+   The goal is read against the echo that uses the SAME executor as the predictor: the
+   ratio is then what the node adds to the cheapest rclpy plumbing it runs on, and a
+   faster executor, which speeds up a bare echo as much, cannot hide the node's own work.
+   The ratio against the default-executor echo is printed too (the smaller figure when
+   the node runs EventsExecutor).
    The predictor runs with ``max_output_rate_hz: 0`` here (a prediction for every input).
 2. CPU share of a predictor process fed 10 Hz odometry (and a 1 Hz sea state): CPU time
    of the child over the wall time, with the default ``max_output_rate_hz`` (1 Hz) and with
-   a prediction for every input (0). Goal <= 2 % of one core. Also the idle process.
+   a prediction for every input (0), with the shipped executor and with
+   ``executor: single_threaded``. Goal <= 2 % of one core. Also the idle process.
 3. Resident memory (VmRSS, VmHWM) of that process.
 
 Run from the repository root: ``python bench/bench_node_latency.py`` (ROS discovery stays on
@@ -40,12 +52,14 @@ from nav_msgs.msg import Odometry  # noqa: E402
 import numpy as np  # noqa: E402
 import rclpy  # noqa: E402
 from rclpy.context import Context  # noqa: E402
-from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from rclpy.qos import QoSProfile  # noqa: E402
 from std_msgs.msg import Float64MultiArray  # noqa: E402
 
+from twinhull_ros.node.lifecycle import (  # noqa: E402
+    EXECUTOR_EVENTS, EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, make_executor, spin)
 from twinhull_ros.node.player import enu_quaternion  # noqa: E402
 from twinhull_ros.node.predictor_node import (  # noqa: E402
     LATCHED_QOS, PARAMETERS, PredictorNode)
@@ -96,13 +110,19 @@ def odometry(heading_deg, speed_m_s):
     return message
 
 
+ECHO_PREFIXES = {EXECUTOR_SINGLE_THREADED: 'echo', EXECUTOR_EVENTS: 'events_echo'}
+"""Topic prefix of the echo process that spins each executor."""
+
+
 class Echo(Node):
     """The bare rclpy reference: odometry in, one Float64MultiArray out."""
 
-    def __init__(self, context):
-        super().__init__('echo', context=context)
-        self._publisher = self.create_publisher(Float64MultiArray, 'echo_out', LATCHED_QOS)
-        self.create_subscription(Odometry, 'echo_in', self._on_odometry, QoSProfile(depth=1))
+    def __init__(self, context, prefix='echo'):
+        super().__init__(prefix, context=context)
+        self._publisher = self.create_publisher(Float64MultiArray, f'{prefix}_out',
+                                                LATCHED_QOS)
+        self.create_subscription(Odometry, f'{prefix}_in', self._on_odometry,
+                                 QoSProfile(depth=1))
 
     def _on_odometry(self, message):
         """Republish the speed at once."""
@@ -116,11 +136,15 @@ class Driver(Node):
         super().__init__('driver', context=context)
         self.sea_state = self.create_publisher(Float64MultiArray, 'sea_state', 1)
         self.odom = self.create_publisher(Odometry, 'odom', 1)
-        self.echo = self.create_publisher(Odometry, 'echo_in', 1)
+        self.echoes = {prefix: self.create_publisher(Odometry, f'{prefix}_in', 1)
+                       for prefix in ECHO_PREFIXES.values()}
+        self.echo = self.echoes['echo']
         self.arrivals = 0
         self.create_subscription(WrenchStamped, 'prediction/load/midship', self._arrived,
                                  LATCHED_QOS)
-        self.create_subscription(Float64MultiArray, 'echo_out', self._arrived, LATCHED_QOS)
+        for prefix in ECHO_PREFIXES.values():
+            self.create_subscription(Float64MultiArray, f'{prefix}_out', self._arrived,
+                                     LATCHED_QOS)
         if all_outputs:
             # a realistic consumer: every output subscribed (the midship loads come last)
             from geometry_msgs.msg import AccelStamped, Vector3Stamped
@@ -162,8 +186,8 @@ def round_trips(executor, driver, publisher, count):
     return statistics.median(samples), samples[int(0.9 * len(samples))]
 
 
-def latency(database_path, profile_path, count, all_outputs):
-    """Measure predictor and echo round trips in one executor; return the figures."""
+def latency(database_path, profile_path, count, all_outputs, kind):
+    """Measure predictor and echo round trips in one executor of ``kind``; the figures."""
     context = Context()
     rclpy.init(context=context)
     try:
@@ -173,7 +197,9 @@ def latency(database_path, profile_path, count, all_outputs):
             Parameter('max_output_rate_hz', value=0.0)])
         echo = Echo(context)
         driver = Driver(context, all_outputs)
-        executor = SingleThreadedExecutor(context=context)
+        executor, used = make_executor(kind, context=context)
+        if used != kind:
+            raise RuntimeError(f'{kind} executor unavailable')
         for each in (node, echo, driver):
             executor.add_node(each)
         spin_until(executor, lambda: driver.odom.get_subscription_count() > 0
@@ -182,7 +208,8 @@ def latency(database_path, profile_path, count, all_outputs):
         driver.sea_state.publish(Float64MultiArray(data=SEA_STATE))
         spin_until(executor, lambda: node._sea_state.value is not None)
         # interleaved so that machine load affects both alike
-        figures = _interleaved(executor, driver, count)
+        figures = _interleaved(executor, driver, count,
+                               {'predictor': driver.odom, 'echo': driver.echo})
         executor.shutdown()
         for each in (driver, echo, node):
             each.destroy_node()
@@ -191,18 +218,25 @@ def latency(database_path, profile_path, count, all_outputs):
         rclpy.shutdown(context=context)
 
 
-def _child(arguments, output_rate_hz=0.0):
-    """Start ``python -m twinhull_ros.node.predictor_node`` or this script as an echo."""
+def _child(arguments, output_rate_hz=0.0, kind=None):
+    """
+    Start ``python -m twinhull_ros.node.predictor_node`` or this script as an echo.
+
+    ``kind``: the executor (``executor`` parameter of the predictor; None: its default).
+    """
     environment = dict(os.environ)
     environment['PYTHONPATH'] = str(SOURCE_ROOT)
     if arguments == 'echo':
-        command = [sys.executable, str(pathlib.Path(__file__).resolve()), '--echo-process']
+        command = [sys.executable, str(pathlib.Path(__file__).resolve()), '--echo-process',
+                   kind]
     else:
         database_path, profile_path = arguments
         command = [sys.executable, '-m', 'twinhull_ros.node.predictor_node', '--ros-args',
                    '-p', f'database_path:={database_path}', '-p',
                    f'profile_path:={profile_path}', '-p',
                    f'max_output_rate_hz:={output_rate_hz:.1f}', '--log-level', 'warn']
+        if kind is not None:
+            command[-2:-2] = ['-p', f'executor:={kind}']
     return subprocess.Popen(command, env=environment)
 
 
@@ -212,22 +246,31 @@ def _stop(child):
     child.wait(timeout=10.0)
 
 
-def run_echo_process():
-    """Run the Echo node alone until SIGINT (the separate-process reference)."""
+def run_echo_process(kind):
+    """Run the Echo node alone in an executor of ``kind`` until SIGINT."""
     rclpy.init()
-    node = Echo(None)
+    node = Echo(None, ECHO_PREFIXES[kind])
     try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        executor, used = make_executor(kind)
+        if used != kind:
+            raise RuntimeError(f'{kind} executor unavailable')
+        executor.add_node(node)
+        spin(executor, used)
+    except (KeyboardInterrupt, ExternalShutdownException):
         pass
     finally:
         node.destroy_node()
         rclpy.try_shutdown()
 
 
-def latency_between_processes(database_path, profile_path, count, all_outputs):
-    """Measure predictor and echo round trips, each in its own process."""
-    children = [_child((database_path, profile_path)), _child('echo')]
+def latency_between_processes(database_path, profile_path, count, all_outputs, kind=None):
+    """
+    Measure predictor and echo round trips, each in its own process.
+
+    The predictor spins ``kind`` (None: its default); both echo processes run.
+    """
+    children = [_child((database_path, profile_path), kind=kind)] + [
+        _child('echo', kind=each) for each in EXECUTOR_KINDS]
     context = Context()
     rclpy.init(context=context)
     try:
@@ -235,11 +278,15 @@ def latency_between_processes(database_path, profile_path, count, all_outputs):
         executor = SingleThreadedExecutor(context=context)
         executor.add_node(driver)
         spin_until(executor, lambda: driver.odom.get_subscription_count() > 0
-                   and driver.echo.get_subscription_count() > 0
+                   and all(echo.get_subscription_count() > 0
+                           for echo in driver.echoes.values())
                    and driver.sea_state.get_subscription_count() > 0, 30.0)
         driver.sea_state.publish(Float64MultiArray(data=SEA_STATE))
         time.sleep(0.5)
-        figures = _interleaved(executor, driver, count)
+        publishers = {'predictor': driver.odom}
+        publishers.update({f'echo {each}': driver.echoes[ECHO_PREFIXES[each]]
+                           for each in EXECUTOR_KINDS})
+        figures = _interleaved(executor, driver, count, publishers)
         executor.shutdown()
         driver.destroy_node()
         return figures
@@ -249,17 +296,20 @@ def latency_between_processes(database_path, profile_path, count, all_outputs):
             _stop(child)
 
 
-def _interleaved(executor, driver, count):
-    """Warm up, then alternate predictor and echo runs; return the median figures."""
-    round_trips(executor, driver, driver.odom, 50)
-    round_trips(executor, driver, driver.echo, 50)
-    predictor_runs, echo_runs = [], []
+def _interleaved(executor, driver, count, publishers):
+    """
+    Warm up, then alternate runs through each of ``publishers`` (label -> publisher).
+
+    Returns label -> (median, 90th percentile) [ms], the medians over 5 interleaved runs.
+    """
+    for publisher in publishers.values():
+        round_trips(executor, driver, publisher, 50)
+    runs = {label: [] for label in publishers}
     for _ in range(5):
-        predictor_runs.append(round_trips(executor, driver, driver.odom, count // 5))
-        echo_runs.append(round_trips(executor, driver, driver.echo, count // 5))
-    return {'predictor': tuple(statistics.median(run[i] for run in predictor_runs)
-                               for i in range(2)),
-            'echo': tuple(statistics.median(run[i] for run in echo_runs) for i in range(2))}
+        for label, publisher in publishers.items():
+            runs[label].append(round_trips(executor, driver, publisher, count // 5))
+    return {label: tuple(statistics.median(run[i] for run in label_runs) for i in range(2))
+            for label, label_runs in runs.items()}
 
 
 def _process_cpu_s(pid):
@@ -278,13 +328,15 @@ def _process_memory_mb(pid):
     return values['VmRSS'], values['VmHWM']
 
 
-def cpu_and_memory(database_path, profile_path, duration_s, output_rate_hz, rate_hz):
+def cpu_and_memory(database_path, profile_path, duration_s, output_rate_hz, rate_hz,
+                   kind=None):
     """
-    Run a predictor process fed ``rate_hz`` odometry (0: none, idle).
+    Run a predictor process (executor ``kind``; None: its default) fed ``rate_hz`` odometry.
 
-    Returns (CPU % of one core, RSS MB, peak RSS MB, outputs received per second).
+    ``rate_hz`` 0: no input (idle). Returns (CPU % of one core, RSS MB, peak RSS MB,
+    outputs received per second).
     """
-    child = _child((database_path, profile_path), output_rate_hz)
+    child = _child((database_path, profile_path), output_rate_hz, kind)
     context = Context()
     rclpy.init(context=context)
     try:
@@ -329,10 +381,10 @@ def main():
     parser.add_argument('--cpu-seconds', type=float, default=10.0)
     parser.add_argument('--database', default=None)
     parser.add_argument('--profile', default=str(SHIPPED_PROFILE))
-    parser.add_argument('--echo-process', action='store_true', help=argparse.SUPPRESS)
+    parser.add_argument('--echo-process', choices=EXECUTOR_KINDS, help=argparse.SUPPRESS)
     arguments = parser.parse_args()
     if arguments.echo_process:
-        run_echo_process()
+        run_echo_process(arguments.echo_process)
         return
     with tempfile.TemporaryDirectory() as directory:
         database = arguments.database
@@ -345,18 +397,23 @@ def main():
                       'database of the same grid size (80 x 24 x 5)')
         print(f'database {database}\nprofile  {arguments.profile}')
         print(f'sea state {SEA_STATE} (Hs, Tp, from, gamma, s), speed {SPEED_M_S} m/s')
-        for where, all_outputs in (('one executor', False), ('one executor', True),
-                                   ('separate processes', False),
-                                   ('separate processes', True)):
-            measure = latency if where == 'one executor' else latency_between_processes
-            figures = measure(database, arguments.profile, arguments.count, all_outputs)
+        shipped_kind = PARAMETERS['executor'][0]
+        for all_outputs in (False, True):
             label = 'all 7 outputs subscribed' if all_outputs else 'midship loads only'
-            ratio = figures['predictor'][0] / figures['echo'][0]
-            print(f'latency ({where}, {label}, {arguments.count} each): '
-                  f'predictor median {figures["predictor"][0]:.3f} ms '
-                  f'(p90 {figures["predictor"][1]:.3f}), bare echo median '
-                  f'{figures["echo"][0]:.3f} ms (p90 {figures["echo"][1]:.3f}); '
-                  f'ratio {ratio:.2f} (goal <= {LATENCY_GOAL_RATIO})')
+            for kind in EXECUTOR_KINDS:
+                figures = latency(database, arguments.profile, arguments.count, all_outputs,
+                                  kind)
+                _print_latency(f'one executor ({kind}), {label}', arguments.count, figures,
+                               figures['echo'], 'echo in the same executor')
+            for kind in (shipped_kind, EXECUTOR_SINGLE_THREADED):
+                figures = latency_between_processes(database, arguments.profile,
+                                                    arguments.count, all_outputs, kind)
+                where = f'separate processes, predictor {kind}'
+                _print_latency(f'{where}, {label}', arguments.count, figures,
+                               figures[f'echo {kind}'], f'echo process {kind} (goal)')
+                other = next(each for each in EXECUTOR_KINDS if each != kind)
+                _print_latency(f'{where}, {label}', arguments.count, figures,
+                               figures[f'echo {other}'], f'echo process {other}')
         shipped_rate_hz = PARAMETERS['max_output_rate_hz'][0]
         for label, output_rate_hz, rate_hz in (
                 ('idle (no input)', shipped_rate_hz, 0.0),
@@ -364,12 +421,23 @@ def main():
                  f'max_output_rate_hz {shipped_rate_hz:g}', shipped_rate_hz, ODOMETRY_RATE_HZ),
                 (f'{ODOMETRY_RATE_HZ:g} Hz odometry + 1 Hz sea state, a prediction per '
                  'input (max_output_rate_hz 0)', 0.0, ODOMETRY_RATE_HZ)):
-            cpu_percent, rss_mb, peak_mb, outputs_hz = cpu_and_memory(
-                database, arguments.profile, arguments.cpu_seconds, output_rate_hz, rate_hz)
-            print(f'CPU {label} ({arguments.cpu_seconds:g} s): {cpu_percent:.2f} % of one '
-                  f'core (goal <= {CPU_GOAL_PERCENT} %); predictions received '
-                  f'{outputs_hz:.1f}/s; resident memory {rss_mb:.1f} MB '
-                  f'(peak {peak_mb:.1f} MB)')
+            for kind in (shipped_kind, EXECUTOR_SINGLE_THREADED):
+                cpu_percent, rss_mb, peak_mb, outputs_hz = cpu_and_memory(
+                    database, arguments.profile, arguments.cpu_seconds, output_rate_hz,
+                    rate_hz, kind)
+                print(f'CPU {label}, executor {kind} ({arguments.cpu_seconds:g} s): '
+                      f'{cpu_percent:.2f} % of one core (goal <= {CPU_GOAL_PERCENT} %); '
+                      f'predictions received {outputs_hz:.1f}/s; resident memory '
+                      f'{rss_mb:.1f} MB (peak {peak_mb:.1f} MB)')
+
+
+def _print_latency(where, count, figures, echo, reference):
+    """Print the predictor's and one echo's round trips and their ratio."""
+    predictor = figures['predictor']
+    print(f'latency ({where}, {count} each): predictor median {predictor[0]:.3f} ms '
+          f'(p90 {predictor[1]:.3f}), {reference} median {echo[0]:.3f} ms '
+          f'(p90 {echo[1]:.3f}); ratio {predictor[0] / echo[0]:.2f} '
+          f'(goal <= {LATENCY_GOAL_RATIO})')
 
 
 if __name__ == '__main__':

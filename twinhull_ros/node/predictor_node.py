@@ -182,6 +182,8 @@ class PredictorNode(Node):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         for name, (default, descriptor) in PARAMETERS.items():
             self.declare_parameter(name, default, descriptor)
+        # the values read on every input, kept current by _after_set_parameters
+        self._parameter_values = {name: self.get_parameter(name).value for name in PARAMETERS}
         self._status_prefix = f'{self.get_name()}: '
         self._database_path = self._resolved_path('database_path', DEFAULT_DATABASE)
         self._profile_path = self._resolved_path('profile_path', DEFAULT_PROFILE)
@@ -238,8 +240,8 @@ class PredictorNode(Node):
                                      event_callbacks=OUTPUT_EVENT_CALLBACKS)
 
     def _parameter(self, name):
-        """Return the current value of parameter ``name``."""
-        return self.get_parameter(name).value
+        """Return the current value of parameter ``name`` (without rclpy's lookup)."""
+        return self._parameter_values[name]
 
     def _on_set_parameters(self, parameters):
         """Reject invalid values with a reason (at declaration and on set_parameters)."""
@@ -250,7 +252,10 @@ class PredictorNode(Node):
         return SetParametersResult(successful=True)
 
     def _after_set_parameters(self, parameters):
-        """Apply accepted changes that need more than a new value (the timer rate)."""
+        """Keep the accepted values; apply changes that need more (the timer rates)."""
+        for parameter in parameters:
+            if parameter.name in self._parameter_values:
+                self._parameter_values[parameter.name] = parameter.value
         names = {parameter.name for parameter in parameters}
         if 'publish_rate_hz' in names:
             self.destroy_timer(self._timer)
@@ -353,10 +358,15 @@ class PredictorNode(Node):
 
     def _inputs_ready(self, now_s):
         """Whether every input is present, valid and fresh."""
-        return (not self._sea_state.error and not self._navigation.error
-                and self._sea_state.age_s(now_s) <= self._parameter('sea_state_timeout_s')
-                and self._navigation.age_s(now_s) <= self._parameter('input_timeout_s')
-                and self._beta_rad() is not None)
+        return self._ready_beta_rad(now_s) is not None
+
+    def _ready_beta_rad(self, now_s):
+        """β [rad] when every input is present, valid and fresh, else None."""
+        if (self._sea_state.error or self._navigation.error
+                or self._sea_state.age_s(now_s) > self._parameter('sea_state_timeout_s')
+                or self._navigation.age_s(now_s) > self._parameter('input_timeout_s')):
+            return None
+        return self._beta_rad()
 
     def _beta_rad(self):
         """Relative wave heading β [rad] from the inputs, or None without a heading."""
@@ -382,7 +392,8 @@ class PredictorNode(Node):
     def _update(self):
         """Predict from the current inputs when they are complete; publish the outcome."""
         now_s = time.monotonic()
-        if not self._inputs_ready(now_s):
+        beta_rad = self._ready_beta_rad(now_s)
+        if beta_rad is None:
             self._update_pending = False
             self._publish_diagnostics(only_if_changed=True)
             return
@@ -395,7 +406,7 @@ class PredictorNode(Node):
         if -self._parameter('sternway_tolerance_m_s') <= speed_m_s < 0.0:
             speed_m_s = 0.0
         try:
-            prediction = self._predictor.predict(sea_state, speed_m_s, self._beta_rad())
+            prediction = self._predictor.predict(sea_state, speed_m_s, beta_rad)
         except PREDICTION_ERRORS as error:
             prediction = None
             self._prediction_error = f'prediction failed: {type(error).__name__}: {error}'
