@@ -3,6 +3,9 @@
 """Wave spectra and spreading: normalisation identities, peak, validation."""
 
 import math
+from pathlib import Path
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -10,6 +13,8 @@ from scipy import integrate, special
 
 from twinhull_ros.seastate import spectra
 from twinhull_ros.seastate.spectra import SeaState
+
+PROJECT_ROOT = Path(__file__).resolve().parents[1]
 
 GAMMAS = (1.0, 1.5, 2.0, 3.3, 5.0, 7.0, 10.0)
 """Peak enhancements covering the accepted range."""
@@ -204,3 +209,34 @@ def test_jonswap_normalisation_agrees_with_the_dnv_approximation(gamma):
     approximation = 1.0 - 0.287 * math.log(gamma)
     assert 1.0 / spectra.jonswap_normalisation(gamma) == pytest.approx(approximation,
                                                                        rel=5e-3)
+
+
+@pytest.mark.parametrize('gamma', (1.0001, 1.5, 2.0, 3.3, 5.0, 7.0, 10.0))
+def test_jonswap_normalisation_equals_adaptive_quadrature(gamma):
+    """The numpy Gauss–Legendre rule equals scipy's adaptive quadrature to 1e−12."""
+    def integrand(x):
+        shape = float(spectra._pierson_moskowitz_shape(x))
+        return shape * gamma ** float(spectra._peak_enhancement_exponent(x))
+
+    pieces = ((0.0, 0.5), (0.5, 1.0), (1.0, 1.6), (1.6, 4.0), (4.0, np.inf))
+    total = sum(integrate.quad(integrand, low, high, epsabs=0.0, epsrel=1e-13, limit=400)[0]
+                for low, high in pieces)
+    assert spectra.jonswap_normalisation(gamma) == pytest.approx(5.0 * total, rel=1e-12)
+
+
+def test_cos2s_normalisation_equals_the_gamma_function_form():
+    """C(s) = Γ(s + 1)/(2√π Γ(s + 1/2)): C(1/2) = 1/4, C(1) = 1/π, and C(40) by scipy."""
+    assert spectra.cos2s_normalisation(0.5) == pytest.approx(0.25, rel=1e-14)
+    assert spectra.cos2s_normalisation(1.0) == pytest.approx(1.0 / math.pi, rel=1e-14)
+    expected = math.exp(special.gammaln(41.0) - special.gammaln(40.5)) / (2.0 * math.sqrt(
+        math.pi))
+    assert spectra.cos2s_normalisation(40.0) == pytest.approx(expected, rel=1e-13)
+
+
+def test_predictor_layers_load_without_scipy():
+    """The sea state, statistics and predictor modules import no scipy (node memory)."""
+    code = ('import sys; import twinhull_ros.predict.predictor, twinhull_ros.node.messages; '
+            'print(any(name.split(".")[0] == "scipy" for name in sys.modules))')
+    result = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                            check=True, cwd=str(PROJECT_ROOT))
+    assert result.stdout.strip() == 'False'

@@ -25,7 +25,6 @@ import functools
 import math
 
 import numpy as np
-from scipy import integrate, special
 
 MAX_SIGNIFICANT_WAVE_HEIGHT_M = 25.0
 """Largest accepted Hs [m]: above the highest significant wave heights ever measured
@@ -143,27 +142,48 @@ def _peak_enhancement_exponent(frequency_ratio):
     return np.exp(-((x - 1.0) ** 2) / (2.0 * sigma ** 2))
 
 
+NORMALISATION_PIECES = (0.0, 0.5, 0.8, 1.0, 1.25, 1.6, 2.5, 4.0)
+"""Ends of the quadrature pieces in x = ω/ωp (the peak, where σ changes at x = 1, split out);
+above the last one the quadrature runs in t = 1/x."""
+
+NORMALISATION_NODES = 64
+"""Gauss–Legendre nodes per piece: the integrand is analytic on each piece, so this is
+exact to round-off (checked against adaptive quadrature in the tests)."""
+
+
+@functools.lru_cache(maxsize=1)
+def _normalisation_rule():
+    """Nodes x and weights w of the composite rule for ∫_0^∞ f(x) dx ≈ Σ w f(x)."""
+    nodes, weights = np.polynomial.legendre.leggauss(NORMALISATION_NODES)
+    points, factors = [], []
+    ends = NORMALISATION_PIECES
+    for low, high in zip(ends[:-1], ends[1:]):
+        points.append(low + 0.5 * (high - low) * (nodes + 1.0))
+        factors.append(0.5 * (high - low) * weights)
+    # (ends[-1], ∞): x = 1/t, dx = dt/t², t in (0, 1/ends[-1])
+    top = 1.0 / ends[-1]
+    t = 0.5 * top * (nodes + 1.0)
+    points.append(1.0 / t)
+    factors.append(0.5 * top * weights / t ** 2)
+    return np.concatenate(points), np.concatenate(factors)
+
+
 @functools.lru_cache(maxsize=256)
 def jonswap_normalisation(gamma):
     """
     Factor ∫ S_PM γ^r dω / ∫ S_PM dω of the JONSWAP spectrum (1 for γ = 1), cached.
 
-    Integrated over (0, ∞) in x = ω/ωp with the peak region split out for the quadrature.
+    Integrated over (0, ∞) in x = ω/ωp by a composite Gauss–Legendre rule, the peak
+    region split out (numpy only: the node need not load scipy, about 50 MB).
     """
     gamma = float(gamma)
     if gamma == 1.0:
         return 1.0
-    log_gamma = math.log(gamma)
-
-    def integrand(x):
-        enhancement = math.exp(log_gamma * float(_peak_enhancement_exponent(x)))
-        return float(_pierson_moskowitz_shape(x)) * enhancement
-
-    pieces = ((0.0, 0.5), (0.5, 1.0), (1.0, 1.6), (1.6, 4.0), (4.0, np.inf))
-    total = sum(integrate.quad(integrand, low, high, epsabs=0.0, epsrel=1e-12, limit=200)[0]
-                for low, high in pieces)
+    x, weights = _normalisation_rule()
+    integrand = _pierson_moskowitz_shape(x) * np.exp(math.log(gamma)
+                                                     * _peak_enhancement_exponent(x))
     # the PM shape integrates to 1/(4 · 5/4) = 1/5 exactly
-    return total * 4.0 * PM_SHAPE_EXPONENT
+    return float(weights @ integrand) * 4.0 * PM_SHAPE_EXPONENT
 
 
 def pierson_moskowitz_spectrum(omega, significant_wave_height_m, peak_period_s):
@@ -261,8 +281,7 @@ class GridSpectrum:
 def cos2s_normalisation(spreading_s):
     """C(s) = Γ(s + 1) / (2 √π Γ(s + 1/2)) so that ∫_{−π}^{π} C cos^{2s}(θ/2) dθ = 1."""
     s = float(spreading_s)
-    return math.exp(special.gammaln(s + 1.0) - special.gammaln(s + 0.5)) / (2.0 * math.sqrt(
-        math.pi))
+    return math.exp(math.lgamma(s + 1.0) - math.lgamma(s + 0.5)) / (2.0 * math.sqrt(math.pi))
 
 
 def cos2s_spreading(angle_from_mean_rad, spreading_s):
