@@ -7,11 +7,14 @@ Everything that does not depend on the inputs is computed once in ``Predictor.__
 the complex transfer functions of every response (motions at G, loads, accelerations and
 relative motions at the monitoring points) at every database speed and their squared
 moduli. What depends on the sea state only is computed once per sea state: the frequency
-sums Σ_ω S Δω ω^p |H|² for the powers p of ω in ω_e^n = ω^n (1 − ω U cos β / g)^n. A
-``predict`` call for a new speed and heading then needs the direction weights of the sea
-on the database headings, powers of U cos β / g, and one small matrix product over the
-heading window and the two neighbouring database speeds. ``docs/predictor.md`` gives the
-physics, the approximations and the sources of the default limits.
+sums Σ_ω S Δω ω^p |H|² for the powers p of ω in ω_e^n = ω^n (1 − ω U cos β / g)^n,
+expanded in the powers of cos β (``Predictor.moments``). A ``predict`` call for a new
+speed and heading then needs the direction weights of the sea on the database headings,
+one matrix-vector product over the heading window, one product with the speed
+interpolation weights times the powers of −U/g, and a few scalars for the criteria; the
+per-response and per-check objects of the result are built when first read.
+``docs/predictor.md`` gives the physics, the approximations and the sources of the
+default limits.
 
 Responses at a monitoring point P (r = r_P − r_G, body axes, motions at G, surge
 neglected as in the database):
