@@ -22,14 +22,14 @@ from rcl_interfaces.msg import FloatingPointRange, ParameterDescriptor, SetParam
 import rclpy
 from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Float64MultiArray
 
 from twinhull_ros.node import messages
 from twinhull_ros.node.lifecycle import (
-    clean_stop, LATCHED_QOS, shipped_file)
+    clean_stop, EXECUTOR_EVENTS, EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, LATCHED_QOS,
+    make_executor, shipped_file, spin)
 from twinhull_ros.predict.navigation import relative_wave_heading_rad
 from twinhull_ros.predict.predictor import load_profile, Predictor
 from twinhull_ros.rao.database import load_database
@@ -134,6 +134,11 @@ PARAMETERS = {
     'wave_direction_reference': ('north', _descriptor(
         "wave_from_deg reference: 'north' (true; heading from odometry) or 'bow' "
         '(clockwise from the bow; for speed-only TwistStamped users)')),
+    'executor': (EXECUTOR_EVENTS, _descriptor(
+        "executor of the predictor executable: 'events' (rclpy.experimental."
+        "EventsExecutor, the cheapest wake-ups; falls back to 'single_threaded' with a "
+        "warning where it is unavailable) or 'single_threaded' (SingleThreadedExecutor)",
+        read_only=True)),
 }
 """Every parameter: name -> (default, descriptor)."""
 
@@ -144,6 +149,8 @@ def _validate_parameter(parameter):
             parameter.value not in WAVE_DIRECTION_REFERENCES):
         return (f'wave_direction_reference must be one of {WAVE_DIRECTION_REFERENCES}, '
                 f'not {parameter.value!r}')
+    if parameter.name == 'executor' and parameter.value not in EXECUTOR_KINDS:
+        return f'executor must be one of {EXECUTOR_KINDS}, not {parameter.value!r}'
     if parameter.name == 'frame_id' and not str(parameter.value).strip():
         return 'frame_id must not be empty'
     return ''
@@ -175,6 +182,8 @@ class PredictorNode(Node):
         self.add_on_set_parameters_callback(self._on_set_parameters)
         for name, (default, descriptor) in PARAMETERS.items():
             self.declare_parameter(name, default, descriptor)
+        # the values read on every input, kept current by _after_set_parameters
+        self._parameter_values = {name: self.get_parameter(name).value for name in PARAMETERS}
         self._status_prefix = f'{self.get_name()}: '
         self._database_path = self._resolved_path('database_path', DEFAULT_DATABASE)
         self._profile_path = self._resolved_path('profile_path', DEFAULT_PROFILE)
@@ -231,8 +240,8 @@ class PredictorNode(Node):
                                      event_callbacks=OUTPUT_EVENT_CALLBACKS)
 
     def _parameter(self, name):
-        """Return the current value of parameter ``name``."""
-        return self.get_parameter(name).value
+        """Return the current value of parameter ``name`` (without rclpy's lookup)."""
+        return self._parameter_values[name]
 
     def _on_set_parameters(self, parameters):
         """Reject invalid values with a reason (at declaration and on set_parameters)."""
@@ -243,7 +252,10 @@ class PredictorNode(Node):
         return SetParametersResult(successful=True)
 
     def _after_set_parameters(self, parameters):
-        """Apply accepted changes that need more than a new value (the timer rate)."""
+        """Keep the accepted values; apply changes that need more (the timer rates)."""
+        for parameter in parameters:
+            if parameter.name in self._parameter_values:
+                self._parameter_values[parameter.name] = parameter.value
         names = {parameter.name for parameter in parameters}
         if 'publish_rate_hz' in names:
             self.destroy_timer(self._timer)
@@ -346,10 +358,15 @@ class PredictorNode(Node):
 
     def _inputs_ready(self, now_s):
         """Whether every input is present, valid and fresh."""
-        return (not self._sea_state.error and not self._navigation.error
-                and self._sea_state.age_s(now_s) <= self._parameter('sea_state_timeout_s')
-                and self._navigation.age_s(now_s) <= self._parameter('input_timeout_s')
-                and self._beta_rad() is not None)
+        return self._ready_beta_rad(now_s) is not None
+
+    def _ready_beta_rad(self, now_s):
+        """β [rad] when every input is present, valid and fresh, else None."""
+        if (self._sea_state.error or self._navigation.error
+                or self._sea_state.age_s(now_s) > self._parameter('sea_state_timeout_s')
+                or self._navigation.age_s(now_s) > self._parameter('input_timeout_s')):
+            return None
+        return self._beta_rad()
 
     def _beta_rad(self):
         """Relative wave heading β [rad] from the inputs, or None without a heading."""
@@ -375,7 +392,8 @@ class PredictorNode(Node):
     def _update(self):
         """Predict from the current inputs when they are complete; publish the outcome."""
         now_s = time.monotonic()
-        if not self._inputs_ready(now_s):
+        beta_rad = self._ready_beta_rad(now_s)
+        if beta_rad is None:
             self._update_pending = False
             self._publish_diagnostics(only_if_changed=True)
             return
@@ -388,7 +406,7 @@ class PredictorNode(Node):
         if -self._parameter('sternway_tolerance_m_s') <= speed_m_s < 0.0:
             speed_m_s = 0.0
         try:
-            prediction = self._predictor.predict(sea_state, speed_m_s, self._beta_rad())
+            prediction = self._predictor.predict(sea_state, speed_m_s, beta_rad)
         except PREDICTION_ERRORS as error:
             prediction = None
             self._prediction_error = f'prediction failed: {type(error).__name__}: {error}'
@@ -403,7 +421,7 @@ class PredictorNode(Node):
         self._publish_prediction(prediction)
         # /diagnostics follows the timer, except that a change of any level is told at once
         fresh_levels = (DiagnosticStatus.OK,) * len(INPUT_NAMES) + tuple(
-            messages.LEVEL_NAMES[check.level] for check in prediction.checks)
+            messages.LEVEL_NAMES[level] for level in prediction.check_levels)
         if fresh_levels != self._published_levels:
             self._publish_diagnostics()
 
@@ -548,14 +566,18 @@ def main(args=None):
         # a signal while loading or publishing is a stop, unless the context is still up
         with clean_stop():
             # the executor first: a signal during the slow start-up then finds it complete
-            executor = SingleThreadedExecutor()
+            logger = rclpy.logging.get_logger(NODE_NAME)
+            executor, kind = make_executor(EXECUTOR_EVENTS, warn=logger.warning)
             try:
                 node = PredictorNode()
             except STARTUP_ERRORS as error:
-                rclpy.logging.get_logger(NODE_NAME).fatal(f'cannot start: {error}')
+                logger.fatal(f'cannot start: {error}')
                 return EXIT_STARTUP_FAILURE
+            if node.get_parameter('executor').value == EXECUTOR_SINGLE_THREADED != kind:
+                executor.shutdown()
+                executor, kind = make_executor(EXECUTOR_SINGLE_THREADED)
             executor.add_node(node)
-            executor.spin()
+            spin(executor, kind)
     finally:
         if node is not None:
             node.destroy_node()
