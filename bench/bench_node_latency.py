@@ -15,11 +15,12 @@ Benchmark of the node ``predictor``: latency against a bare rclpy echo, CPU shar
       spinning SingleThreadedExecutor (the default of ``rclpy.spin``) and one spinning
       EventsExecutor; and the predictor with ``executor: single_threaded`` against the
       same two, for comparison. The driver always spins SingleThreadedExecutor.
-   The goal is read against the echo that uses the SAME executor as the predictor: the
-   ratio is then what the node adds to the cheapest rclpy plumbing it runs on, and a
-   faster executor, which speeds up a bare echo as much, cannot hide the node's own work.
-   The ratio against the default-executor echo is printed too (the smaller figure when
-   the node runs EventsExecutor).
+   Two readings, both printed. The goal as the issue states it is read against the bare
+   rclpy echo as ``rclpy.spin`` runs it, SingleThreadedExecutor (the ≈ 0.4-0.5 ms round
+   trip of shared/DESIGN.md), as deployed, each node in its own process. The stricter
+   figure compares with an echo that uses the SAME executor as the predictor: what the
+   node adds to the cheapest rclpy plumbing it runs on, which a faster executor cannot
+   hide.
    The predictor runs with ``max_output_rate_hz: 0`` here (a prediction for every input).
 2. CPU share of a predictor process fed 10 Hz odometry (and a 1 Hz sea state): CPU time
    of the child over the wall time, with the default ``max_output_rate_hz`` (1 Hz) and with
@@ -410,10 +411,13 @@ def main():
                                                     arguments.count, all_outputs, kind)
                 where = f'separate processes, predictor {kind}'
                 _print_latency(f'{where}, {label}', arguments.count, figures,
-                               figures[f'echo {kind}'], f'echo process {kind} (goal)')
-                other = next(each for each in EXECUTOR_KINDS if each != kind)
-                _print_latency(f'{where}, {label}', arguments.count, figures,
-                               figures[f'echo {other}'], f'echo process {other}')
+                               figures[f'echo {EXECUTOR_SINGLE_THREADED}'],
+                               f'echo process {EXECUTOR_SINGLE_THREADED} (rclpy.spin: '
+                               'the goal)')
+                if kind != EXECUTOR_SINGLE_THREADED:
+                    _print_latency(f'{where}, {label}', arguments.count, figures,
+                                   figures[f'echo {kind}'],
+                                   f'echo process {kind} (same executor: stricter)')
         shipped_rate_hz = PARAMETERS['max_output_rate_hz'][0]
         for label, output_rate_hz, rate_hz in (
                 ('idle (no input)', shipped_rate_hz, 0.0),
