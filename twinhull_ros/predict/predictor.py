@@ -212,12 +212,8 @@ class _ResponseTable:
         return self._significant
 
 
-class ResponseView(Mapping):
-    """
-    Read-only mapping name → ResponseStatistics over one prediction's response table.
-
-    Equal to a dict with the same items; each value is built on first access.
-    """
+class _TableView(Mapping):
+    """Read-only mapping over the rows of a response table: keys without building values."""
 
     __slots__ = ('_table', '_rows')
 
@@ -225,21 +221,31 @@ class ResponseView(Mapping):
         self._table = table
         self._rows = rows
 
-    def __getitem__(self, name):
-        """Return the statistics of response ``name``."""
-        return self._table.item(self._rows[name])
-
-    def __contains__(self, name):
-        """Tell whether the view holds ``name`` (without building its statistics)."""
-        return name in self._rows
+    def __contains__(self, key):
+        """Tell whether the view holds ``key`` (without building its value)."""
+        return key in self._rows
 
     def __iter__(self):
-        """Iterate over the names, in output order."""
+        """Iterate over the keys, in output order."""
         return iter(self._rows)
 
     def __len__(self):
-        """Return the number of responses."""
+        """Return the number of keys."""
         return len(self._rows)
+
+
+class ResponseView(_TableView):
+    """
+    Read-only mapping name → ResponseStatistics over one prediction's response table.
+
+    Equal to a dict with the same items; each value is built on first access.
+    """
+
+    __slots__ = ()
+
+    def __getitem__(self, name):
+        """Return the statistics of response ``name``."""
+        return self._table.item(self._rows[name])
 
     def __repr__(self):
         """Represent as the equal dict."""
@@ -251,30 +257,14 @@ class ResponseView(Mapping):
         return [significant[rows[name]] if name in rows else 0.0 for name in names]
 
 
-class PointView(Mapping):
+class PointView(_TableView):
     """Read-only mapping point name → ResponseView of its acceleration components."""
 
-    __slots__ = ('_table', '_rows')
-
-    def __init__(self, table, rows):
-        self._table = table
-        self._rows = rows
+    __slots__ = ()
 
     def __getitem__(self, point):
         """Return the ResponseView {'x', 'y', 'z'} of ``point``."""
         return ResponseView(self._table, self._rows[point])
-
-    def __contains__(self, point):
-        """Tell whether ``point`` is a monitoring point of the prediction."""
-        return point in self._rows
-
-    def __iter__(self):
-        """Iterate over the point names, profile order."""
-        return iter(self._rows)
-
-    def __len__(self):
-        """Return the number of points."""
-        return len(self._rows)
 
     def __repr__(self):
         """Represent as the equal dict of dicts."""
