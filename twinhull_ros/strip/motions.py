@@ -58,10 +58,11 @@ Not the section solver's ``'auto'``: that one resolves every sharp gap resonance
 section, and the fine end stations of a catamaran (narrow demihulls, a wide gap) have
 resonances narrower than the frequency grids of the tables and databases (one table point,
 K T step 0.02, can sit on a peak 500 times its neighbours). Sampled at grid points they
-make the spectral statistics depend on where each spike lands: for TW1 the pitch-connecting moment's significant value changed by up to
-250 % between 48 and 96 panels in seas of T_p >= 1.5 s, against 11 % with the lid rows,
-whose least squares damp those resonances (docs/theory_strip.md, "Gap resonances of the end
-stations"). A vessel file can ask for ``'auto'`` (``hydrodynamics.irregular_frequency_method``).
+make the spectral statistics depend on where each spike lands: for TW1 the
+pitch-connecting moment's significant value changed by up to 250 % between 48 and 96
+panels in seas of T_p >= 1.5 s, against 11 % with the lid rows, whose least squares damp
+those resonances (docs/theory_strip.md, "Gap resonances of the end stations"). A vessel
+file can ask for ``'auto'`` (``hydrodynamics.irregular_frequency_method``).
 """
 
 _TABLE_CACHE = {}
