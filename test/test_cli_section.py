@@ -153,3 +153,13 @@ def test_docs_list_every_column():
     text = (PROJECT_ROOT / 'docs' / 'theory_interaction.md').read_text(encoding='utf-8')
     for name, meaning in COLUMNS:
         assert f'| `{name}` | {meaning} |' in text, name
+
+
+def test_the_command_keeps_freed_heap_memory(monkeypatch, capsys):
+    """twinhull-rao is a batch program: it asks for retain_heap_memory once per run."""
+    from twinhull_ros.hydro import section_solver
+    calls = []
+    monkeypatch.setattr(section_solver, 'retain_heap_memory', lambda: calls.append(1))
+    assert main(['section', '--shape', 'semicircle', '--count', '2']) == 0
+    capsys.readouterr()
+    assert calls == [1]
