@@ -143,8 +143,9 @@ def main():
             lambda: solve_section(midship, omega, half_separation_m=TW1_HALF_SEPARATION_M),
             repeats)
         print(f'twin TW midship, {FREQUENCIES} frequencies per call, after '
-              f'section_solver.retain_heap_memory(): {retained / FREQUENCIES * 1e3:.3f} ms '
-              f'per section per frequency (CPU {retained_cpu / FREQUENCIES * 1e3:.3f} ms)')
+              f'section_solver.retain_heap_memory() (as twinhull-rao runs): '
+              f'{retained / FREQUENCIES * 1e3:.3f} ms per section per frequency '
+              f'(CPU {retained_cpu / FREQUENCIES * 1e3:.3f} ms; goal <= 1 ms)')
     print(f'load average (1 min) at end: {_load():.2f}')
 
 
