@@ -141,6 +141,8 @@ class Driver(Node):
                        for prefix in ECHO_PREFIXES.values()}
         self.echo = self.echoes['echo']
         self.arrivals = 0
+        self.first_arrival_s = None
+        self.round_start_ns = 0
         self.create_subscription(WrenchStamped, 'prediction/load/midship', self._arrived,
                                  LATCHED_QOS)
         for prefix in ECHO_PREFIXES.values():
@@ -156,11 +158,21 @@ class Driver(Node):
                     (AccelStamped, 'prediction/acceleration/bridge'),
                     (AccelStamped, 'prediction/acceleration/laboratory'),
                     (AccelStamped, 'prediction/acceleration/working_deck')):
-                self.create_subscription(message_type, topic, lambda message: None,
+                self.create_subscription(message_type, topic, self._output_arrived,
                                          LATCHED_QOS)
+
+    def _output_arrived(self, message):
+        """Note when the first message of a round trip arrives (the consumer's share)."""
+        header = getattr(message, 'header', None)
+        if header is not None and (header.stamp.sec * 10 ** 9 + header.stamp.nanosec
+                                   < self.round_start_ns):
+            return  # an output of an earlier round trip, taken late
+        if self.first_arrival_s is None:
+            self.first_arrival_s = time.perf_counter()
 
     def _arrived(self, message):
         """Count an answer."""
+        self._output_arrived(message)
         self.arrivals += 1
 
 
@@ -174,17 +186,25 @@ def spin_until(executor, condition, timeout_s=WAIT_S):
 
 
 def round_trips(executor, driver, publisher, count):
-    """Median and 90th percentile [ms] of ``count`` round trips through ``publisher``."""
-    samples = []
+    """
+    Median and 90th percentile [ms] of ``count`` round trips through ``publisher``.
+
+    Also the median [ms] until the FIRST answer message arrived: the rest of the round trip
+    is the consumer taking the others (all outputs subscribed) and the node publishing them.
+    """
+    samples, first = [], []
     for index in range(count):
         before = driver.arrivals
         message = odometry(heading_deg=float(index % 360), speed_m_s=SPEED_M_S)
+        driver.first_arrival_s = None
+        driver.round_start_ns = driver.get_clock().now().nanoseconds
         start = time.perf_counter()
         publisher.publish(message)
         spin_until(executor, lambda: driver.arrivals > before)
         samples.append((time.perf_counter() - start) * 1e3)
+        first.append((driver.first_arrival_s - start) * 1e3)
     samples.sort()
-    return statistics.median(samples), samples[int(0.9 * len(samples))]
+    return statistics.median(samples), samples[int(0.9 * len(samples))], statistics.median(first)
 
 
 def latency(database_path, profile_path, count, all_outputs, kind):
@@ -301,7 +321,8 @@ def _interleaved(executor, driver, count, publishers):
     """
     Warm up, then alternate runs through each of ``publishers`` (label -> publisher).
 
-    Returns label -> (median, 90th percentile) [ms], the medians over 5 interleaved runs.
+    Returns label -> (median, 90th percentile, median until the first answer message) [ms],
+    the medians over 5 interleaved runs.
     """
     for publisher in publishers.values():
         round_trips(executor, driver, publisher, 50)
@@ -309,7 +330,7 @@ def _interleaved(executor, driver, count, publishers):
     for _ in range(5):
         for label, publisher in publishers.items():
             runs[label].append(round_trips(executor, driver, publisher, count // 5))
-    return {label: tuple(statistics.median(run[i] for run in label_runs) for i in range(2))
+    return {label: tuple(statistics.median(run[i] for run in label_runs) for i in range(3))
             for label, label_runs in runs.items()}
 
 
@@ -439,9 +460,9 @@ def _print_latency(where, count, figures, echo, reference):
     """Print the predictor's and one echo's round trips and their ratio."""
     predictor = figures['predictor']
     print(f'latency ({where}, {count} each): predictor median {predictor[0]:.3f} ms '
-          f'(p90 {predictor[1]:.3f}), {reference} median {echo[0]:.3f} ms '
-          f'(p90 {echo[1]:.3f}); ratio {predictor[0] / echo[0]:.2f} '
-          f'(goal <= {LATENCY_GOAL_RATIO})')
+          f'(p90 {predictor[1]:.3f}; first output message after {predictor[2]:.3f}), '
+          f'{reference} median {echo[0]:.3f} ms (p90 {echo[1]:.3f}); ratio '
+          f'{predictor[0] / echo[0]:.2f} (goal <= {LATENCY_GOAL_RATIO})')
 
 
 if __name__ == '__main__':
