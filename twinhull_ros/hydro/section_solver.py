@@ -9,7 +9,7 @@ panels of the wetted contour(s), with the deep-water free-surface Green function
 extended methods (``IRREGULAR_FREQUENCY_METHODS``), both with a lid on the interior free
 surface inside each demihull's waterline:
 
-- ``'lid_rows'`` (default): the sources are extended to the lid and the potential is asked
+- ``'lid_rows'``: the sources are extended to the lid and the potential is asked
   to vanish there (Ohmatsu's extended method), the extra rows solved in least squares. The
   interior problem then has only the trivial solution at every frequency, while the
   exterior potential is unchanged. Accurate at the default panels, but it suppresses sharp
@@ -66,7 +66,7 @@ N_DIRECTIONS = 2
 """Beam-wave directions: 0 towards +y, 1 towards -y."""
 
 LID_ROWS = 'lid_rows'
-"""Least-squares lid rows (Ohmatsu), the default irregular-frequency method."""
+"""Least-squares lid rows (Ohmatsu); ``'auto'`` starts from them."""
 
 LID_DIPOLES = 'lid_dipoles'
 """Square extended system with lid dipole densities (Lee, Newman & Zhu)."""
