@@ -3,16 +3,16 @@
 """
 Exact 2D radiation and diffraction of one demihull section or a twin section.
 
-Method (docs/theory_hydro.md): a source distribution σ of constant strength on straight
-panels of the wetted contour(s), with the deep-water free-surface Green function of
-``hydro.green`` (time factor e^{+iωt}). Irregular frequencies are removed by one of two
-extended methods (``IRREGULAR_FREQUENCY_METHODS``), both with a lid on the interior free
-surface inside each demihull's waterline:
+Method (docs/theory_hydro.md): Green's identity for the potential, constant on each
+straight panel of the wetted contour(s), with the deep-water free-surface Green function
+of ``hydro.green`` (time factor e^{+iωt}). Irregular frequencies are removed by one of
+two extended methods, both with a lid on the interior free surface inside each
+demihull's waterline (``'auto'``, below, combines them):
 
-- ``'lid_rows'``: the sources are extended to the lid and the potential is asked
-  to vanish there (Ohmatsu's extended method), the extra rows solved in least squares. The
-  interior problem then has only the trivial solution at every frequency, while the
-  exterior potential is unchanged. Accurate at the default panels, but it suppresses sharp
+- ``'lid_rows'``: Green's identity is written at points of the lid too, where the
+  exterior representation must vanish (the extended boundary condition), the extra rows
+  solved in least squares. The interior problem then has only the trivial solution at
+  every frequency, while the exterior potential is unchanged. Accurate at the default panels, but it suppresses sharp
   gap resonances of twin sections (docs/validation.md 6b).
 - ``'lid_dipoles'``: the extended boundary integral equations of Lee, Newman & Zhu (1996)
   in 2D: a dipole density μ on lid panels joins Green's identity on the body, and the lid
