@@ -12,8 +12,8 @@ demihull's waterline (``'auto'``, below, combines them):
 - ``'lid_rows'``: Green's identity is written at points of the lid too, where the
   exterior representation must vanish (the extended boundary condition), the extra rows
   solved in least squares. The interior problem then has only the trivial solution at
-  every frequency, while the exterior potential is unchanged. Accurate at the default panels, but it suppresses sharp
-  gap resonances of twin sections (docs/validation.md 6b).
+  every frequency, while the exterior potential is unchanged. Accurate at the default
+  panels, but it suppresses sharp gap resonances of twin sections (docs/validation.md 6b).
 - ``'lid_dipoles'``: the extended boundary integral equations of Lee, Newman & Zhu (1996)
   in 2D: a dipole density μ on lid panels joins Green's identity on the body, and the lid
   carries its own equation, the interior identity plus -2π μ. The system stays square: at
