@@ -205,6 +205,12 @@ class WaveSeries:
         self._filled = terms
         return self._rows[:terms]
 
+    def _series_factors(self, k):
+        """Return the terms needed for K (F,) and the (F, terms) factors (-1)^(n+1) K^n."""
+        terms = _terms_needed(k.max() * self.max_modulus)
+        exponents = np.arange(1, terms + 1)
+        return terms, (-1.0) ** (exponents[None, :] + 1) * k[:, None] ** exponents[None, :]
+
     def exponential_integral_parts(self, wave_numbers):
         """
         Return Re E1(K Z) and s (Im E1(K Z) + shift), each (F, P) float, by the series.
@@ -215,9 +221,7 @@ class WaveSeries:
         """
         k = np.asarray(wave_numbers, float)
         n_pairs = self.pairs.size
-        terms = _terms_needed(k.max() * self.max_modulus)
-        exponents = np.arange(1, terms + 1)
-        scaled = (-1.0) ** (exponents[None, :] + 1) * k[:, None] ** exponents[None, :]
+        terms, scaled = self._series_factors(k)
         product = scaled @ self._series_rows(terms)
         # In place: this is hot.
         real = product[:, :n_pairs]
@@ -295,9 +299,7 @@ class WaveSeries:
         """
         k = np.asarray(wave_numbers, float)
         n_pairs = self.pairs.size
-        terms = _terms_needed(k.max() * self.max_modulus)
-        exponents = np.arange(1, terms + 1)
-        scaled = (-1.0) ** (exponents[None, :] + 1) * k[:, None] ** exponents[None, :]
+        terms, scaled = self._series_factors(k)
         product = scaled @ self._powers(terms)
         series = product[:, :n_pairs] + 1j * product[:, n_pairs:]
         w = k[:, None] * self.pairs[None, :]
