@@ -80,6 +80,7 @@ LATENCY_GOAL_RATIO = 1.5
 CPU_GOAL_PERCENT = 2.0
 ODOMETRY_RATE_HZ = 10.0
 WAIT_S = 5.0
+WARM_UP_ROUND_TRIPS = 50
 
 
 def synthetic_database_file(directory):
@@ -185,26 +186,22 @@ def spin_until(executor, condition, timeout_s=WAIT_S):
         executor.spin_once(timeout_sec=0.01)
 
 
-def round_trips(executor, driver, publisher, count):
+def round_trip(executor, driver, publisher, index):
     """
-    Median and 90th percentile [ms] of ``count`` round trips through ``publisher``.
+    One round trip through ``publisher``: (until the last answer, until the first) [ms].
 
-    Also the median [ms] until the FIRST answer message arrived: the rest of the round trip
-    is the consumer taking the others (all outputs subscribed) and the node publishing them.
+    The last answer is the one the driver counts (the midship loads, or the echo); the
+    first is the first message of this round trip on any subscribed output: the rest is
+    the node publishing the others and the consumer taking them (all outputs subscribed).
     """
-    samples, first = [], []
-    for index in range(count):
-        before = driver.arrivals
-        message = odometry(heading_deg=float(index % 360), speed_m_s=SPEED_M_S)
-        driver.first_arrival_s = None
-        driver.round_start_ns = driver.get_clock().now().nanoseconds
-        start = time.perf_counter()
-        publisher.publish(message)
-        spin_until(executor, lambda: driver.arrivals > before)
-        samples.append((time.perf_counter() - start) * 1e3)
-        first.append((driver.first_arrival_s - start) * 1e3)
-    samples.sort()
-    return statistics.median(samples), samples[int(0.9 * len(samples))], statistics.median(first)
+    before = driver.arrivals
+    message = odometry(heading_deg=float(index % 360), speed_m_s=SPEED_M_S)
+    driver.first_arrival_s = None
+    driver.round_start_ns = driver.get_clock().now().nanoseconds
+    start = time.perf_counter()
+    publisher.publish(message)
+    spin_until(executor, lambda: driver.arrivals > before)
+    return ((time.perf_counter() - start) * 1e3, (driver.first_arrival_s - start) * 1e3)
 
 
 def latency(database_path, profile_path, count, all_outputs, kind):
@@ -319,19 +316,25 @@ def latency_between_processes(database_path, profile_path, count, all_outputs, k
 
 def _interleaved(executor, driver, count, publishers):
     """
-    Warm up, then alternate runs through each of ``publishers`` (label -> publisher).
+    Warm up, then ``count`` round trips through each of ``publishers`` (label -> publisher).
 
-    Returns label -> (median, 90th percentile, median until the first answer message) [ms],
-    the medians over 5 interleaved runs.
+    The publishers take turns round trip by round trip, so that a change of the machine's
+    speed during the run affects every label alike. Returns label -> (median, 90th
+    percentile, median until the first answer message) [ms].
     """
-    for publisher in publishers.values():
-        round_trips(executor, driver, publisher, 50)
-    runs = {label: [] for label in publishers}
-    for _ in range(5):
+    for index in range(WARM_UP_ROUND_TRIPS):
+        for publisher in publishers.values():
+            round_trip(executor, driver, publisher, index)
+    samples = {label: [] for label in publishers}
+    for index in range(count):
         for label, publisher in publishers.items():
-            runs[label].append(round_trips(executor, driver, publisher, count // 5))
-    return {label: tuple(statistics.median(run[i] for run in label_runs) for i in range(3))
-            for label, label_runs in runs.items()}
+            samples[label].append(round_trip(executor, driver, publisher, index))
+    figures = {}
+    for label, pairs in samples.items():
+        last = sorted(pair[0] for pair in pairs)
+        figures[label] = (statistics.median(last), last[int(0.9 * len(last))],
+                          statistics.median(pair[1] for pair in pairs))
+    return figures
 
 
 def _process_cpu_s(pid):

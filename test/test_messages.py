@@ -9,6 +9,7 @@ from diagnostic_msgs.msg import DiagnosticStatus
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 import pytest
+from rclpy.serialization import deserialize_message
 
 from twinhull_ros.node import messages
 from twinhull_ros.predict.criteria import CriterionCheck
@@ -268,3 +269,34 @@ def test_reused_messages_are_refilled_not_mixed():
     loads = messages.load_messages(doubled, later, FRAME, reuse=(bridge, midship))
     assert loads[0] is bridge
     assert bridge.wrench.force.y == 2.0 * first.loads['split_force'].significant_amplitude
+
+
+def test_output_values_order_and_content():
+    prediction = distinct_prediction()
+    outputs = messages.output_values(prediction)
+    assert [(kind, point) for kind, point, _ in outputs] == [
+        ('translation', None), ('rotation', None), ('acceleration', 'bridge'),
+        ('acceleration', 'lab'), ('bridge', None), ('midship', None)]
+    values = {(kind, point): values for kind, point, values in outputs}
+    loads = {name: s.significant_amplitude for name, s in prediction.loads.items()}
+    assert values[('midship', None)] == [loads['vertical_shear_force'],
+                                         loads['vertical_bending_moment']]
+    assert values[('acceleration', 'lab')] == [0.4, 0.5, 0.6]
+
+
+@pytest.mark.parametrize('frame_id', [FRAME, 'b', 'a_much_longer_body_frame_name'])
+def test_serialized_outputs_equal_the_typed_messages(frame_id):
+    prediction = distinct_prediction()
+    typed = {}
+    typed.update(zip((('translation', None), ('rotation', None)),
+                     messages.motion_messages(prediction, STAMP, frame_id)))
+    typed.update(zip((('bridge', None), ('midship', None)),
+                     messages.load_messages(prediction, STAMP, frame_id)))
+    typed.update({('acceleration', point): message for point, message in
+                  messages.acceleration_messages(prediction, STAMP, frame_id).items()})
+    outputs = messages.output_values(prediction)
+    assert len(outputs) == len(typed)
+    for kind, point, values in outputs:
+        writer = messages.serialized_output(kind, frame_id)
+        data = writer.serialize(STAMP.sec, STAMP.nanosec, values)
+        assert deserialize_message(data, writer.message_type) == typed[(kind, point)]

@@ -23,8 +23,10 @@ from rclpy.node import Node
 from rclpy.parameter import Parameter
 from std_msgs.msg import Float64MultiArray
 
+from twinhull_ros.node import predictor_node
 from twinhull_ros.node.lifecycle import EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, make_executor
 from twinhull_ros.node.predictor_node import HOLDING_NOTE, LATCHED_QOS, PredictorNode
+from twinhull_ros.node.serialized import SerializedLayoutError
 from twinhull_ros.predict.navigation import relative_wave_heading_rad
 from twinhull_ros.predict.predictor import Predictor, profile_from_mapping
 from twinhull_ros.rao import database as rao_database
@@ -464,6 +466,39 @@ def test_frame_id_parameter(rig_factory):
     rig.publish(sea_state=GOOD_SEA_STATE, odom=odometry(0.0, 1.0))
     assert rig.predict_until(expected)
     assert rig.tester.received['translation'].header.frame_id == 'twinhull_body'
+
+
+def test_frame_id_changed_at_run_time_reaches_every_output(rig_factory):
+    rig = rig_factory()
+    first = rig.predictor.predict(sea_state_of(GOOD_SEA_STATE), 1.0,
+                                  relative_wave_heading_rad(GOOD_SEA_STATE[2], 0.0))
+    rig.publish(sea_state=GOOD_SEA_STATE, odom=odometry(0.0, 1.0))
+    assert rig.predict_until(first)
+    result, = rig.node.set_parameters([Parameter('frame_id', value='hull_b')])
+    assert result.successful, result.reason
+    second = rig.predictor.predict(sea_state_of(GOOD_SEA_STATE), 1.2,
+                                   relative_wave_heading_rad(GOOD_SEA_STATE[2], 30.0))
+    rig.publish(odom=odometry(30.0, 1.2))
+    assert rig.predict_until(second)
+    assert {message.header.frame_id for message in rig.tester.received.values()} == {
+        'hull_b'}
+    assert_outputs_equal(rig.tester, second)
+
+
+def test_outputs_fall_back_to_typed_messages(rig_factory, monkeypatch):
+    """Where serialized templates cannot be made, the same outputs go out as typed ones."""
+    def refuse(kind, frame_id):
+        raise SerializedLayoutError(f'{kind}: refused by the test')
+    monkeypatch.setattr(predictor_node.messages, 'serialized_output', refuse)
+    rig = rig_factory()
+    for heading_deg, speed_m_s in ((75.0, 1.3), (10.0, 0.8)):
+        expected = rig.predictor.predict(
+            sea_state_of(GOOD_SEA_STATE), speed_m_s,
+            relative_wave_heading_rad(GOOD_SEA_STATE[2], heading_deg))
+        rig.publish(sea_state=GOOD_SEA_STATE, odom=odometry(heading_deg, speed_m_s))
+        assert rig.predict_until(expected)
+        assert_outputs_equal(rig.tester, expected)
+    assert rig.node._serialized_outputs and not any(rig.node._serialized_outputs.values())
 
 
 def test_fast_inputs_are_merged_at_the_output_rate_limit(rig_factory):

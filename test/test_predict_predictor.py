@@ -604,6 +604,27 @@ def test_lazy_views_equal_plain_dicts_of_the_same_statistics():
         prediction.check_levels)
 
 
+def test_checks_are_evaluated_once_and_only_when_read(monkeypatch):
+    """Criteria are deferred (the node reads them after publishing the outputs)."""
+    predictor = Predictor(full_database(), full_profile())
+    calls = []
+    evaluate = predictor._evaluate_checks
+
+    def counted(*arguments):
+        calls.append(arguments)
+        return evaluate(*arguments)
+    monkeypatch.setattr(predictor, '_evaluate_checks', counted)
+    prediction = predictor.predict(SeaState(2.0, 8.0, spreading_s=10.0), 3.0, 2.5)
+    assert prediction.ok and len(prediction.checks) > 0
+    assert calls == []
+    levels = prediction.check_levels
+    assert len(calls) == 1
+    assert tuple(check.level for check in prediction.checks) == levels
+    assert prediction.checks[0].ratio == pytest.approx(
+        prediction.checks[0].value / prediction.checks[0].limit)
+    assert len(calls) == 1
+
+
 def test_scalar_statistics_equal_the_array_functions():
     """Period and most probable maximum of one response, as the vectorised functions."""
     exposure = 1800.0

@@ -14,6 +14,7 @@ import math
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import AccelStamped, Vector3Stamped, WrenchStamped
 
+from twinhull_ros.node.serialized import SerializedMessage
 from twinhull_ros.predict.navigation import heading_deg_from_enu_yaw, yaw_from_quaternion
 from twinhull_ros.predict.predictor import significant_amplitudes
 from twinhull_ros.seastate.spectra import SeaState, validate_sea_state
@@ -160,11 +161,82 @@ def navigation_from_odometry(odometry):
     return speed_from_twist(odometry.twist.twist), heading_deg_from_pose(odometry.pose.pose)
 
 
-def _stamped(message, stamp, frame_id):
-    """Fill the header of ``message`` and return it."""
+OUTPUT_FIELDS = {
+    'translation': (Vector3Stamped, ('vector.x', 'vector.y', 'vector.z')),
+    'rotation': (Vector3Stamped, ('vector.x', 'vector.y', 'vector.z')),
+    'acceleration': (AccelStamped, tuple(f'accel.linear.{axis}' for axis in ACCELERATION_AXES)),
+    'bridge': (WrenchStamped, tuple(f'wrench.{part}.{axis}'
+                                    for part, axis in BRIDGE_WRENCH_FIELDS.values())),
+    'midship': (WrenchStamped, tuple(f'wrench.{part}.{axis}'
+                                     for part, axis in MIDSHIP_WRENCH_FIELDS.values())),
+}
+"""Output kind -> (message type, the dotted fields its values fill, in order); every other
+field of the message stays zero."""
+
+
+def output_values(prediction):
+    """
+    Return the significant values of every output message, in publication order.
+
+    Returns a list of (kind, point, values): ``kind`` a key of ``OUTPUT_FIELDS``,
+    ``point`` the monitoring point of an 'acceleration' (None otherwise), ``values`` the
+    floats of the kind's fields in order: significant amplitudes [m, rad, m/s², N, N·m]
+    (0 for a response the prediction does not hold, e.g. surge). The midship loads come
+    last.
+    """
+    motions, loads = prediction.motions, prediction.loads
+    outputs = [('translation', None, significant_amplitudes(motions, MOTION_TRANSLATIONS)),
+               ('rotation', None, significant_amplitudes(motions, MOTION_ROTATIONS))]
+    for point, components in prediction.accelerations.items():
+        outputs.append(('acceleration', point,
+                        significant_amplitudes(components, ACCELERATION_AXES)))
+    outputs.append(('bridge', None, significant_amplitudes(loads, BRIDGE_WRENCH_FIELDS)))
+    outputs.append(('midship', None, significant_amplitudes(loads, MIDSHIP_WRENCH_FIELDS)))
+    return outputs
+
+
+def typed_output(kind, values, stamp, frame_id, message=None):
+    """
+    Fill the typed message of output ``kind`` with ``values`` (``output_values``).
+
+    ``stamp``: builtin_interfaces/Time; ``message``: one of an earlier call, refilled
+    instead of a new one (a ROS message costs more to construct than to fill).
+    """
+    message_type, fields = OUTPUT_FIELDS[kind]
+    message = message or message_type()
     message.header.stamp = stamp
     message.header.frame_id = frame_id
+    for path, value in zip(fields, values):
+        *parents, name = path.split('.')
+        owner = message
+        for parent in parents:
+            owner = getattr(owner, parent)
+        setattr(owner, name, value)
     return message
+
+
+def serialized_output(kind, frame_id):
+    """
+    Return the ``serialized.SerializedMessage`` of output ``kind`` in frame ``frame_id``.
+
+    Its ``serialize(seconds, nanoseconds, values)`` gives the bytes of the message that
+    ``typed_output`` fills. Raises ``serialized.SerializedLayoutError`` where the
+    middleware's serialized form cannot be rewritten in place.
+    """
+    message_type, fields = OUTPUT_FIELDS[kind]
+    template = message_type()
+    template.header.frame_id = frame_id
+    return SerializedMessage(template, fields)
+
+
+def _typed_outputs(prediction, stamp, frame_id, kinds, reuse):
+    """Typed messages of the outputs of ``kinds`` (point -> message for accelerations)."""
+    messages = {}
+    for kind, point, values in output_values(prediction):
+        if kind in kinds:
+            key = point if kind == 'acceleration' else kind
+            messages[key] = typed_output(kind, values, stamp, frame_id, reuse.get(key))
+    return messages
 
 
 def motion_messages(prediction, stamp, frame_id, reuse=None):
@@ -174,17 +246,12 @@ def motion_messages(prediction, stamp, frame_id, reuse=None):
     Translations [m]: x surge (neglected, 0), y sway, z heave; rotations [rad]: x roll,
     y pitch, z yaw; all at the centre of gravity G, in body axes ``frame_id``.
     ``reuse``: the (translation, rotation) pair of an earlier call, refilled instead of new
-    messages (a ROS message costs more to construct than to fill; publishing copies it).
+    messages.
     """
-    translation, rotation = reuse or (Vector3Stamped(), Vector3Stamped())
-    _stamped(translation, stamp, frame_id)
-    _stamped(rotation, stamp, frame_id)
-    # 0 where the predictor omits a response (surge)
-    translation.vector.x, translation.vector.y, translation.vector.z = significant_amplitudes(
-        prediction.motions, MOTION_TRANSLATIONS)
-    rotation.vector.x, rotation.vector.y, rotation.vector.z = significant_amplitudes(
-        prediction.motions, MOTION_ROTATIONS)
-    return translation, rotation
+    translation, rotation = reuse or (None, None)
+    messages = _typed_outputs(prediction, stamp, frame_id, ('translation', 'rotation'),
+                              {'translation': translation, 'rotation': rotation})
+    return messages['translation'], messages['rotation']
 
 
 def acceleration_messages(prediction, stamp, frame_id, reuse=None):
@@ -195,22 +262,7 @@ def acceleration_messages(prediction, stamp, frame_id, reuse=None):
     body axes ``frame_id`` at that point; ``accel.angular`` is left at zero. ``reuse``: the
     dict of an earlier call, whose messages are refilled.
     """
-    messages = {}
-    reuse = reuse or {}
-    for point, components in prediction.accelerations.items():
-        message = _stamped(reuse.get(point) or AccelStamped(), stamp, frame_id)
-        linear = message.accel.linear
-        linear.x, linear.y, linear.z = significant_amplitudes(components, ACCELERATION_AXES)
-        messages[point] = message
-    return messages
-
-
-def _wrench(loads, fields, stamp, frame_id, message=None):
-    """Fill a ``WrenchStamped`` with the significant load of each name in ``fields``."""
-    message = _stamped(message or WrenchStamped(), stamp, frame_id)
-    for (part, axis), value in zip(fields.values(), significant_amplitudes(loads, fields)):
-        setattr(getattr(message.wrench, part), axis, value)
-    return message
+    return _typed_outputs(prediction, stamp, frame_id, ('acceleration',), reuse or {})
 
 
 def load_messages(prediction, stamp, frame_id, reuse=None):
@@ -222,8 +274,9 @@ def load_messages(prediction, stamp, frame_id, reuse=None):
     [N], torque.y vertical bending moment [N·m]. ``reuse``: the pair of an earlier call.
     """
     bridge, midship = reuse or (None, None)
-    return (_wrench(prediction.loads, BRIDGE_WRENCH_FIELDS, stamp, frame_id, bridge),
-            _wrench(prediction.loads, MIDSHIP_WRENCH_FIELDS, stamp, frame_id, midship))
+    messages = _typed_outputs(prediction, stamp, frame_id, ('bridge', 'midship'),
+                              {'bridge': bridge, 'midship': midship})
+    return messages['bridge'], messages['midship']
 
 
 def _key_values(pairs):

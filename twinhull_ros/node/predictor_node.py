@@ -24,12 +24,14 @@ from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.time import Time
 from std_msgs.msg import Float64MultiArray
 
 from twinhull_ros.node import messages
 from twinhull_ros.node.lifecycle import (
     clean_stop, EXECUTOR_EVENTS, EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, LATCHED_QOS,
     make_executor, shipped_file, spin)
+from twinhull_ros.node.serialized import SerializedLayoutError
 from twinhull_ros.predict.navigation import relative_wave_heading_rad
 from twinhull_ros.predict.predictor import load_profile, Predictor
 from twinhull_ros.rao.database import load_database
@@ -50,6 +52,8 @@ odometry; 'bow': wave_from_deg is clockwise from the bow and no heading is neede
 
 EXIT_STARTUP_FAILURE = 1
 """Exit status when the node cannot start (bad parameter, unusable database or profile)."""
+
+NANOSECONDS_PER_SECOND = 10 ** 9
 
 INPUT_NAMES = ('sea_state', 'navigation', 'database')
 """The inputs that get a status of their own, first in every DiagnosticArray."""
@@ -210,6 +214,7 @@ class PredictorNode(Node):
         }
         self._acceleration_publishers = {}
         self._output_messages = {}
+        self._serialized_outputs = {}
         self._diagnostics_publisher = self._output_publisher(DiagnosticArray, '/diagnostics')
         self.create_subscription(Float64MultiArray, 'sea_state', self._on_sea_state,
                                  SEA_STATE_QOS)
@@ -257,6 +262,9 @@ class PredictorNode(Node):
             if parameter.name in self._parameter_values:
                 self._parameter_values[parameter.name] = parameter.value
         names = {parameter.name for parameter in parameters}
+        if 'frame_id' in names:
+            self._serialized_outputs.clear()
+            self._output_messages.clear()
         if 'publish_rate_hz' in names:
             self.destroy_timer(self._timer)
             self._timer = self.create_timer(1.0 / self._parameter('publish_rate_hz'),
@@ -433,22 +441,41 @@ class PredictorNode(Node):
         return self._acceleration_publishers[point]
 
     def _publish_prediction(self, prediction):
-        """Publish the typed messages of one prediction (refilling the previous ones)."""
-        stamp = self.get_clock().now().to_msg()
-        frame_id = self._parameter('frame_id')
-        reuse = self._output_messages
-        motions = messages.motion_messages(prediction, stamp, frame_id, reuse.get('motions'))
-        loads = messages.load_messages(prediction, stamp, frame_id, reuse.get('loads'))
-        accelerations = messages.acceleration_messages(prediction, stamp, frame_id,
-                                                       reuse.get('accelerations'))
-        self._output_messages = {'motions': motions, 'loads': loads,
-                                 'accelerations': accelerations}
-        self._output_publishers['translation'].publish(motions[0])
-        self._output_publishers['rotation'].publish(motions[1])
-        for point, message in accelerations.items():
-            self._acceleration_publisher(point).publish(message)
-        self._output_publishers['bridge'].publish(loads[0])
-        self._output_publishers['midship'].publish(loads[1])
+        """Publish the output messages of one prediction, the midship loads last."""
+        seconds, nanoseconds = divmod(self.get_clock().now().nanoseconds,
+                                      NANOSECONDS_PER_SECOND)
+        publishers = self._output_publishers
+        for kind, point, values in messages.output_values(prediction):
+            publisher = publishers[kind] if point is None else (
+                self._acceleration_publisher(point))
+            publisher.publish(self._output_payload(kind, point, seconds, nanoseconds, values))
+
+    def _output_payload(self, kind, point, seconds, nanoseconds, values):
+        """
+        Return the message of output ``kind`` (of ``point``): bytes, or typed as fallback.
+
+        The serialized template (``node.serialized``) is made on first use per kind and
+        frame id (the points' accelerations share one: ``serialize`` returns a copy); where
+        the middleware's form cannot be rewritten in place, the output is published as a
+        typed message, refilled from one update to the next.
+        """
+        writer = self._serialized_outputs.get(kind)
+        if writer is None:
+            try:
+                writer = messages.serialized_output(kind, self._parameter('frame_id'))
+            except SerializedLayoutError as error:
+                self.get_logger().warning(
+                    f'publishing the {kind} output {point or ""} as typed messages: {error}')
+                writer = False
+            self._serialized_outputs[kind] = writer
+        if writer:
+            return writer.serialize(seconds, nanoseconds, values)
+        key = kind, point
+        message = messages.typed_output(
+            kind, values, Time(seconds=seconds, nanoseconds=nanoseconds).to_msg(),
+            self._parameter('frame_id'), self._output_messages.get(key))
+        self._output_messages[key] = message
+        return message
 
     # diagnostics -----------------------------------------------------------------------
 

@@ -33,6 +33,7 @@ neglected as in the database):
 import bisect
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
+import functools
 import math
 import numbers
 
@@ -174,13 +175,13 @@ class _ResponseTable:
     the criterion levels).
     """
 
-    __slots__ = ('_m0', '_m2', '_moments', '_rms', '_exposure_time_s', '_units', '_items',
+    __slots__ = ('_m0', '_m2', '_m4', '_rms', '_exposure_time_s', '_units', '_items',
                  '_significant')
 
-    def __init__(self, m0, m2, moments, rms, exposure_time_s, units):
+    def __init__(self, m0, m2, m4, rms, exposure_time_s, units):
         self._m0 = m0
         self._m2 = m2
-        self._moments = moments
+        self._m4 = m4
         self._rms = rms
         self._exposure_time_s = exposure_time_s
         self._units = units
@@ -196,7 +197,7 @@ class _ResponseTable:
         if item is None:
             m0, m2, root = self._m0[row], self._m2[row], self._rms[row]
             item = items[row] = _fast_instance(ResponseStatistics, {
-                'm0': m0, 'm2': m2, 'm4': float(self._moments[2, row]), 'rms': root,
+                'm0': m0, 'm2': m2, 'm4': self._m4[row], 'rms': root,
                 'significant_amplitude': statistics.SIGNIFICANT_AMPLITUDE_FACTOR * root,
                 'zero_crossing_period_s': statistics.zero_crossing_period_s(m0, m2),
                 'most_probable_maximum': statistics.most_probable_maximum_value(
@@ -289,27 +290,46 @@ class CheckSequence(Sequence):
     """
     The criterion checks of one prediction, profile order; equal to the tuple of them.
 
-    ``levels`` is there at once; the CriterionCheck objects are built on first access.
+    Nothing is evaluated until first read: ``levels`` (the levels only) or any check (the
+    CriterionCheck objects). The node publishes the outputs first and reads the levels
+    after, so its output latency does not include the criteria.
     """
 
-    __slots__ = ('_specs', '_values', '_ratios', 'levels', '_checks')
+    __slots__ = ('_specs', '_evaluate', '_evaluated', '_checks')
 
-    def __init__(self, specs, values, ratios, levels):
+    def __init__(self, specs, evaluate):
+        """
+        Keep the criterion ``specs`` and ``evaluate``.
+
+        ``evaluate()`` returns the (values, ratios, levels) lists of every criterion.
+        """
         self._specs = specs
-        self._values = values
-        self._ratios = ratios
-        self.levels = levels
+        self._evaluate = evaluate
+        self._evaluated = None
         self._checks = None
+
+    def _values_ratios_levels(self):
+        """Return (values, ratios, levels), evaluated once."""
+        if self._evaluated is None:
+            values, ratios, levels = self._evaluate()
+            self._evaluated = values, ratios, tuple(levels)
+        return self._evaluated
+
+    @property
+    def levels(self):
+        """Level ('OK', 'WARN', 'ERROR') of every check, in order, without the objects."""
+        return self._values_ratios_levels()[2]
 
     def _built(self):
         """Return the tuple of CriterionCheck (built once)."""
         if self._checks is None:
+            values, ratios, levels = self._values_ratios_levels()
             self._checks = tuple(
                 _fast_instance(criteria.CriterionCheck, {
                     'name': name, 'value': value, 'limit': limit, 'ratio': ratio,
                     'level': level, 'unit': unit, 'description': text})
                 for (name, _, _, limit, unit, text), value, ratio, level in zip(
-                    self._specs, self._values, self._ratios, self.levels))
+                    self._specs, values, ratios, levels))
         return self._checks
 
     def __getitem__(self, index):
@@ -322,7 +342,7 @@ class CheckSequence(Sequence):
 
     def __len__(self):
         """Return the number of checks."""
-        return len(self.levels)
+        return len(self._specs)
 
     def __eq__(self, other):
         """Equal to any sequence of the same checks (a tuple in particular)."""
@@ -501,7 +521,9 @@ def _number(where, value, low=None, high=None, low_open=False):
 
 def _is_real(value):
     """Tell whether ``value`` is a real number (numpy scalars included, bool excluded)."""
-    return isinstance(value, numbers.Real) and not isinstance(value, (bool, np.bool_))
+    # a float (what the node passes) first: the abstract-class check is the slow one
+    return type(value) is float or (isinstance(value, numbers.Real)
+                                    and not isinstance(value, (bool, np.bool_)))
 
 
 def _looks_numeric(text):
@@ -1075,7 +1097,10 @@ class Predictor:
             moments, energy_fraction = self.moments(sea_state, speed_m_s, beta_rad)
         except (ValueError, FloatingPointError, ArithmeticError) as error:
             return self._failure(f'numerical failure: {error}', sea_state, speed_m_s, beta_rad)
-        if not math.isfinite(float(moments.sum())):
+        # one conversion to lists; the rest of an update is a few scalars per row, where
+        # each numpy call would cost more than its arithmetic
+        m0, m2, m4 = moments.tolist()
+        if not math.isfinite(sum(m0) + sum(m2) + sum(m4)):
             return self._failure('numerical failure: non-finite spectral moments', sea_state,
                                  speed_m_s, beta_rad)
         if energy_fraction < self._profile.minimum_energy_fraction:
@@ -1085,25 +1110,48 @@ class Predictor:
                 f'[{self._omega[0]:.3g}, {self._omega[-1]:.3g}] rad/s; at least '
                 f'{100.0 * self._profile.minimum_energy_fraction:.0f} % is needed',
                 sea_state, speed_m_s, beta_rad, energy_fraction)
-        return self._assemble(moments, sea_state, speed_m_s, beta_rad, energy_fraction)
+        return self._assemble((m0, m2, m4), sea_state, speed_m_s, beta_rad, energy_fraction)
 
     # -- output ----------------------------------------------------------------------
 
     def _assemble(self, moments, sea_state, speed_m_s, beta_rad, energy_fraction):
         """
-        Turn the (3, R) moments into the Prediction with its checks.
+        Turn the finite moments (m0, m2, m4), lists over the rows, into the Prediction.
 
         Every statistic is computed here as arrays; the per-response and per-check objects
         of the result are built when a caller first reads them (``ResponseView``,
         ``CheckSequence``), so an update builds a handful of Python objects, not fifty.
         """
         exposure_time_s = self._profile.exposure_time_s
-        # the only array passes: clip round-off below 0, RMS; the rest is a few scalars
-        clipped = np.maximum(moments[0], 0.0)
-        m0, m2, rms = clipped.tolist(), moments[1].tolist(), np.sqrt(clipped).tolist()
+        raw_m0, m2, m4 = moments
+        # round-off can leave a vanishing m0 slightly negative
+        m0 = [value if value > 0.0 else 0.0 for value in raw_m0]
+        rms = [math.sqrt(value) for value in m0]
         threshold = self._profile.slamming_threshold_velocity_m_s
         slamming = [statistics.slamming_probability(gap, m0[row], threshold, m2[row])
                     for gap, row in zip(self._air_gaps, self._relative_rows)]
+        table = _ResponseTable(m0, m2, m4, rms, exposure_time_s, self._layout.units)
+        return _fast_instance(Prediction, {
+            'ok': True,
+            'message': self._note(energy_fraction),
+            'motions': ResponseView(table, self._motion_rows),
+            'accelerations': PointView(table, self._acceleration_rows),
+            'relative_motions': ResponseView(table, self._relative_motion_rows),
+            'slamming_probability': dict(zip(self._relative_points, slamming)),
+            'loads': ResponseView(table, self._load_rows),
+            'checks': CheckSequence(self._check_specs, functools.partial(
+                self._evaluate_checks, m0, m2, rms, slamming)),
+            'inputs': {'speed_m_s': speed_m_s, 'beta_rad': beta_rad, 'sea_state': sea_state,
+                       'energy_fraction': energy_fraction}})
+
+    def _evaluate_checks(self, m0, m2, rms, slamming):
+        """
+        Return the (values, ratios, levels) lists of every criterion, profile order.
+
+        ``m0``, ``m2``, ``rms``: lists over the internal rows; ``slamming``: the slamming
+        probability of each point with an air gap.
+        """
+        exposure_time_s = self._profile.exposure_time_s
         values, ratios, levels = [], [], []
         warn_from, error_from = self._level_bounds
         for statistic, index, limit in self._check_sources:
@@ -1120,18 +1168,7 @@ class Predictor:
             # criteria.level_for_ratio inline (NaN compares False: ERROR)
             levels.append(criteria.LEVEL_OK if ratio < warn_from else criteria.LEVEL_WARN
                           if ratio < error_from else criteria.LEVEL_ERROR)
-        table = _ResponseTable(m0, m2, moments, rms, exposure_time_s, self._layout.units)
-        return _fast_instance(Prediction, {
-            'ok': True,
-            'message': self._note(energy_fraction),
-            'motions': ResponseView(table, self._motion_rows),
-            'accelerations': PointView(table, self._acceleration_rows),
-            'relative_motions': ResponseView(table, self._relative_motion_rows),
-            'slamming_probability': dict(zip(self._relative_points, slamming)),
-            'loads': ResponseView(table, self._load_rows),
-            'checks': CheckSequence(self._check_specs, values, ratios, tuple(levels)),
-            'inputs': {'speed_m_s': speed_m_s, 'beta_rad': beta_rad, 'sea_state': sea_state,
-                       'energy_fraction': energy_fraction}})
+        return values, ratios, levels
 
     def _note(self, energy_fraction):
         """Say 'ok', or note the share of the sea outside the database frequencies."""
