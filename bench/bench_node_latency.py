@@ -6,7 +6,9 @@ Benchmark of the node ``predictor``: latency against a bare rclpy echo, CPU shar
 1. End-to-end latency: odometry published by a driver node -> the predictor's prediction
    -> the LAST of its output messages (midship loads) received by the driver; against a
    bare echo node (odometry in, one Float64MultiArray out) measured in the same run with
-   the same driver, interleaved. Goal: median ratio <= 1.5.
+   the same driver, the two taking turns round trip by round trip. Goal: median ratio
+   <= 1.5. For the predictor it also prints when its outputs were stamped (input delivery
+   and prediction before, publications and output delivery after).
    a. All nodes in one process and one executor, once with SingleThreadedExecutor (the
       rclpy default) and once with EventsExecutor: predictor and echo always share the
       executor, so each ratio compares like with like.
@@ -35,6 +37,7 @@ and profile; without the shipped database it builds a synthetic one of the same 
 """
 
 import argparse
+import math
 import os
 import pathlib
 import statistics
@@ -144,6 +147,7 @@ class Driver(Node):
         self.arrivals = 0
         self.first_arrival_s = None
         self.round_start_ns = 0
+        self.answer_stamp_ns = None
         self.create_subscription(WrenchStamped, 'prediction/load/midship', self._arrived,
                                  LATCHED_QOS)
         for prefix in ECHO_PREFIXES.values():
@@ -172,8 +176,11 @@ class Driver(Node):
             self.first_arrival_s = time.perf_counter()
 
     def _arrived(self, message):
-        """Count an answer."""
+        """Count an answer; keep the stamp of a predictor's (when its outputs were made)."""
         self._output_arrived(message)
+        header = getattr(message, 'header', None)
+        self.answer_stamp_ns = None if header is None else (
+            header.stamp.sec * 10 ** 9 + header.stamp.nanosec)
         self.arrivals += 1
 
 
@@ -188,11 +195,15 @@ def spin_until(executor, condition, timeout_s=WAIT_S):
 
 def round_trip(executor, driver, publisher, index):
     """
-    One round trip through ``publisher``: (until the last answer, until the first) [ms].
+    One round trip through ``publisher``: (until the last answer, until the first, stamp).
 
-    The last answer is the one the driver counts (the midship loads, or the echo); the
-    first is the first message of this round trip on any subscribed output: the rest is
-    the node publishing the others and the consumer taking them (all outputs subscribed).
+    All three in ms from the input's publication. The last answer is the one the driver
+    counts (the midship loads, or the echo); the first is the first message of this round
+    trip on any subscribed output: the rest is the node publishing the others and the
+    consumer taking them (all outputs subscribed). The stamp is the predictor's output
+    stamp, taken once the prediction is made and before the first publication (the node's
+    clock is the system clock, as the driver's): input delivery and prediction before it,
+    publications and output delivery after. NaN for the echo, whose answer has no header.
     """
     before = driver.arrivals
     message = odometry(heading_deg=float(index % 360), speed_m_s=SPEED_M_S)
@@ -201,7 +212,10 @@ def round_trip(executor, driver, publisher, index):
     start = time.perf_counter()
     publisher.publish(message)
     spin_until(executor, lambda: driver.arrivals > before)
-    return ((time.perf_counter() - start) * 1e3, (driver.first_arrival_s - start) * 1e3)
+    stamp_ms = math.nan if driver.answer_stamp_ns is None else (
+        driver.answer_stamp_ns - driver.round_start_ns) * 1e-6
+    return ((time.perf_counter() - start) * 1e3, (driver.first_arrival_s - start) * 1e3,
+            stamp_ms)
 
 
 def latency(database_path, profile_path, count, all_outputs, kind):
@@ -320,7 +334,8 @@ def _interleaved(executor, driver, count, publishers):
 
     The publishers take turns round trip by round trip, so that a change of the machine's
     speed during the run affects every label alike. Returns label -> (median, 90th
-    percentile, median until the first answer message) [ms].
+    percentile, median until the first answer message, median until the output stamp)
+    [ms].
     """
     for index in range(WARM_UP_ROUND_TRIPS):
         for publisher in publishers.values():
@@ -330,10 +345,11 @@ def _interleaved(executor, driver, count, publishers):
         for label, publisher in publishers.items():
             samples[label].append(round_trip(executor, driver, publisher, index))
     figures = {}
-    for label, pairs in samples.items():
-        last = sorted(pair[0] for pair in pairs)
+    for label, trips in samples.items():
+        last = sorted(trip[0] for trip in trips)
         figures[label] = (statistics.median(last), last[int(0.9 * len(last))],
-                          statistics.median(pair[1] for pair in pairs))
+                          statistics.median(trip[1] for trip in trips),
+                          statistics.median(trip[2] for trip in trips))
     return figures
 
 
@@ -463,7 +479,8 @@ def _print_latency(where, count, figures, echo, reference):
     """Print the predictor's and one echo's round trips and their ratio."""
     predictor = figures['predictor']
     print(f'latency ({where}, {count} each): predictor median {predictor[0]:.3f} ms '
-          f'(p90 {predictor[1]:.3f}; first output message after {predictor[2]:.3f}), '
+          f'(p90 {predictor[1]:.3f}; outputs stamped after {predictor[3]:.3f}, first output '
+          f'message after {predictor[2]:.3f}), '
           f'{reference} median {echo[0]:.3f} ms (p90 {echo[1]:.3f}); ratio '
           f'{predictor[0] / echo[0]:.2f} (goal <= {LATENCY_GOAL_RATIO})')
 

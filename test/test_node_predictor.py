@@ -21,6 +21,7 @@ import pytest
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Float64MultiArray
 
 from twinhull_ros.node import predictor_node
@@ -483,6 +484,39 @@ def test_frame_id_changed_at_run_time_reaches_every_output(rig_factory):
     assert {message.header.frame_id for message in rig.tester.received.values()} == {
         'hull_b'}
     assert_outputs_equal(rig.tester, second)
+
+
+def stamp_ns(message):
+    """Return the header stamp of ``message`` [ns]."""
+    return message.header.stamp.sec * 10 ** 9 + message.header.stamp.nanosec
+
+
+def test_outputs_are_stamped_with_the_system_clock(rig_factory):
+    rig = rig_factory()
+    expected = rig.predictor.predict(sea_state_of(GOOD_SEA_STATE), 1.0,
+                                     relative_wave_heading_rad(GOOD_SEA_STATE[2], 0.0))
+    before_ns = time.time_ns()
+    rig.publish(sea_state=GOOD_SEA_STATE, odom=odometry(0.0, 1.0))
+    assert rig.predict_until(expected)
+    after_ns = time.time_ns()
+    assert before_ns <= stamp_ns(rig.tester.received['midship']) <= after_ns
+
+
+def test_outputs_follow_sim_time(rig_factory):
+    """With use_sim_time the stamps are the /clock time, not the system clock."""
+    rig = rig_factory(parameters=[('use_sim_time', True)])
+    clock = rig.tester.create_publisher(Clock, '/clock', 10)
+    sim_time = Clock()
+    sim_time.clock.sec, sim_time.clock.nanosec = 4321, 5000
+    assert rig.spin_until(lambda: clock.get_subscription_count() > 0)
+    clock.publish(sim_time)
+    assert rig.spin_until(lambda: rig.node.get_clock().now().nanoseconds > 0)
+    expected = rig.predictor.predict(sea_state_of(GOOD_SEA_STATE), 1.0,
+                                     relative_wave_heading_rad(GOOD_SEA_STATE[2], 0.0))
+    rig.publish(sea_state=GOOD_SEA_STATE, odom=odometry(0.0, 1.0))
+    assert rig.predict_until(expected)
+    assert {stamp_ns(message) for message in rig.tester.received.values()} == {
+        4321 * 10 ** 9 + 5000}
 
 
 def test_outputs_fall_back_to_typed_messages(rig_factory, monkeypatch):

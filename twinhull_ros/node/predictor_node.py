@@ -55,6 +55,9 @@ EXIT_STARTUP_FAILURE = 1
 
 NANOSECONDS_PER_SECOND = 10 ** 9
 
+USE_SIM_TIME = 'use_sim_time'
+"""The parameter (declared by rclpy's TimeSource) that switches the node's clock to /clock."""
+
 INPUT_NAMES = ('sea_state', 'navigation', 'database')
 """The inputs that get a status of their own, first in every DiagnosticArray."""
 
@@ -215,6 +218,7 @@ class PredictorNode(Node):
         self._acceleration_publishers = {}
         self._output_messages = {}
         self._serialized_outputs = {}
+        self._sim_time = self.get_parameter(USE_SIM_TIME).value
         self._diagnostics_publisher = self._output_publisher(DiagnosticArray, '/diagnostics')
         self.create_subscription(Float64MultiArray, 'sea_state', self._on_sea_state,
                                  SEA_STATE_QOS)
@@ -262,6 +266,8 @@ class PredictorNode(Node):
             if parameter.name in self._parameter_values:
                 self._parameter_values[parameter.name] = parameter.value
         names = {parameter.name for parameter in parameters}
+        if USE_SIM_TIME in names:
+            self._sim_time = self.get_parameter(USE_SIM_TIME).value
         if 'frame_id' in names:
             self._serialized_outputs.clear()
             self._output_messages.clear()
@@ -440,10 +446,17 @@ class PredictorNode(Node):
             self._acceleration_publishers[point] = self._output_publisher(AccelStamped, topic)
         return self._acceleration_publishers[point]
 
+    def _stamp_ns(self):
+        """Return the time now [ns] on the node's clock (ROS time)."""
+        if self._sim_time:
+            return self.get_clock().now().nanoseconds
+        # without sim time ROS time is the system clock; rclpy's Clock.now() builds a Time
+        # object through its handle, about 50 µs on a just-woken process against 10 µs here
+        return time.time_ns()
+
     def _publish_prediction(self, prediction):
         """Publish the output messages of one prediction, the midship loads last."""
-        seconds, nanoseconds = divmod(self.get_clock().now().nanoseconds,
-                                      NANOSECONDS_PER_SECOND)
+        seconds, nanoseconds = divmod(self._stamp_ns(), NANOSECONDS_PER_SECOND)
         publishers = self._output_publishers
         for kind, point, values in messages.output_values(prediction):
             publisher = publishers[kind] if point is None else (

@@ -111,22 +111,27 @@ def _locate(data, formats, values):
 
 def _packing_runs(order, formats, offsets):
     """
-    Group the fields into runs of adjacent bytes: [(struct.Struct, offset, field indices)].
+    Group the fields into runs of adjacent bytes: (byte order of the fields, runs).
 
-    One ``pack_into`` per run: struct pad bytes would write zeros over the bytes between
-    fields (the frame id string among them).
+    The byte order is the field indices sorted by offset, or None when that is their
+    given order; each run is (struct.Struct, offset, start, stop), packing the fields
+    start:stop of that order. One ``pack_into`` per run: struct pad bytes would write
+    zeros over the bytes between fields (the frame id string among them).
     """
+    by_offset = sorted(range(len(offsets)), key=offsets.__getitem__)
     runs, end = [], None
-    for offset, index in sorted(zip(offsets, range(len(offsets)))):
+    for position, index in enumerate(by_offset):
+        offset = offsets[index]
         if end is not None and offset < end:
             raise SerializedLayoutError('fields overlap in the serialized form')
         if offset != end:
-            runs.append(['', offset, []])
+            runs.append(['', offset, position])
         runs[-1][0] += formats[index]
-        runs[-1][2].append(index)
         end = offset + struct.calcsize(order + formats[index])
-    return [(struct.Struct(order + codes), offset, tuple(indices))
-            for codes, offset, indices in runs]
+    stops = [run[2] for run in runs[1:]] + [len(offsets)]
+    runs = tuple((struct.Struct(order + codes), offset, start, stop)
+                 for (codes, offset, start), stop in zip(runs, stops))
+    return (None if by_offset == sorted(by_offset) else tuple(by_offset)), runs
 
 
 class SerializedMessage:
@@ -150,7 +155,7 @@ class SerializedMessage:
 
     """
 
-    __slots__ = ('message_type', 'value_fields', '_buffer', '_runs')
+    __slots__ = ('message_type', 'value_fields', '_buffer', '_field_order', '_runs')
 
     def __init__(self, template, value_fields):
         self.message_type = type(template)
@@ -168,7 +173,7 @@ class SerializedMessage:
         _assign(marked, paths, markers)
         marked_data = serialize_message(marked)
         order, offsets = _locate(marked_data, formats, markers)
-        self._runs = _packing_runs(order, formats, offsets)
+        self._field_order, self._runs = _packing_runs(order, formats, offsets)
         self._buffer = bytearray(marked_data)
         self._check(template, paths)
 
@@ -193,7 +198,9 @@ class SerializedMessage:
         are written as they are (the node only publishes finite predictions).
         """
         fields = (stamp_seconds, stamp_nanoseconds, *values)
+        if self._field_order is not None:
+            fields = [fields[index] for index in self._field_order]
         buffer = self._buffer
-        for packer, offset, indices in self._runs:
-            packer.pack_into(buffer, offset, *[fields[index] for index in indices])
+        for packer, offset, start, stop in self._runs:
+            packer.pack_into(buffer, offset, *fields[start:stop])
         return bytes(buffer)
