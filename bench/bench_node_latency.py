@@ -147,7 +147,7 @@ class Driver(Node):
         self.arrivals = 0
         self.first_arrival_s = None
         self.round_start_ns = 0
-        self.answer_stamp_ns = None
+        self.answer = None
         self.create_subscription(WrenchStamped, 'prediction/load/midship', self._arrived,
                                  LATCHED_QOS)
         for prefix in ECHO_PREFIXES.values():
@@ -175,12 +175,19 @@ class Driver(Node):
         if self.first_arrival_s is None:
             self.first_arrival_s = time.perf_counter()
 
-    def _arrived(self, message):
-        """Count an answer; keep the stamp of a predictor's (when its outputs were made)."""
+    def _arrived(self, message, info):
+        """
+        Count an answer; keep its times [ns, system clock].
+
+        (stamp, written, received): the predictor's header stamp (None for the echo), and
+        from the middleware's message info when the publisher wrote it and when this
+        process's middleware received it (before this executor took it).
+        """
         self._output_arrived(message)
         header = getattr(message, 'header', None)
-        self.answer_stamp_ns = None if header is None else (
+        stamp_ns = None if header is None else (
             header.stamp.sec * 10 ** 9 + header.stamp.nanosec)
+        self.answer = (stamp_ns, info['source_timestamp'], info['received_timestamp'])
         self.arrivals += 1
 
 
@@ -193,18 +200,24 @@ def spin_until(executor, condition, timeout_s=WAIT_S):
         executor.spin_once(timeout_sec=0.01)
 
 
-def round_trip(executor, driver, publisher, index):
-    """
-    One round trip through ``publisher``: (until the last answer, until the first, stamp).
+ROUND_TRIP_FIELDS = ('taken', 'first_taken', 'stamped', 'written', 'delivered')
+"""What ``round_trip`` times [ms from the input's publication], in order:
 
-    All three in ms from the input's publication. The last answer is the one the driver
-    counts (the midship loads, or the echo); the first is the first message of this round
-    trip on any subscribed output: the rest is the node publishing the others and the
-    consumer taking them (all outputs subscribed). The stamp is the predictor's output
-    stamp, taken once the prediction is made and before the first publication (the node's
-    clock is the system clock, as the driver's): input delivery and prediction before it,
-    publications and output delivery after. NaN for the echo, whose answer has no header.
-    """
+taken: the answer the driver counts (the midship loads, published last, or the echo's one
+message) taken by the driver's executor: the round trip. first_taken: the first message of
+this round trip on any subscribed output (with all outputs subscribed the rest is the node
+publishing the others and the consumer taking them). stamped: the predictor's output stamp,
+taken after the prediction and before the first publication (input delivery and prediction
+before it; NaN for the echo, whose answer has no header). written and delivered: from the
+middleware's message info, when the answer was written by its publisher and when it reached
+the driver's middleware, before the driver's executor took it: the latency to the output
+messages without the consumer's own executor. The node's and the driver's clocks are the
+same system clock.
+"""
+
+
+def round_trip(executor, driver, publisher, index):
+    """One round trip through ``publisher``: the ``ROUND_TRIP_FIELDS`` times [ms]."""
     before = driver.arrivals
     message = odometry(heading_deg=float(index % 360), speed_m_s=SPEED_M_S)
     driver.first_arrival_s = None
@@ -212,10 +225,12 @@ def round_trip(executor, driver, publisher, index):
     start = time.perf_counter()
     publisher.publish(message)
     spin_until(executor, lambda: driver.arrivals > before)
-    stamp_ms = math.nan if driver.answer_stamp_ns is None else (
-        driver.answer_stamp_ns - driver.round_start_ns) * 1e-6
-    return ((time.perf_counter() - start) * 1e3, (driver.first_arrival_s - start) * 1e3,
-            stamp_ms)
+    taken_ms = (time.perf_counter() - start) * 1e3
+    stamp_ns, written_ns, received_ns = driver.answer
+    stamped_ms = math.nan if stamp_ns is None else (stamp_ns - driver.round_start_ns) * 1e-6
+    return (taken_ms, (driver.first_arrival_s - start) * 1e3, stamped_ms,
+            (written_ns - driver.round_start_ns) * 1e-6,
+            (received_ns - driver.round_start_ns) * 1e-6)
 
 
 def latency(database_path, profile_path, count, all_outputs, kind):
@@ -333,9 +348,8 @@ def _interleaved(executor, driver, count, publishers):
     Warm up, then ``count`` round trips through each of ``publishers`` (label -> publisher).
 
     The publishers take turns round trip by round trip, so that a change of the machine's
-    speed during the run affects every label alike. Returns label -> (median, 90th
-    percentile, median until the first answer message, median until the output stamp)
-    [ms].
+    speed during the run affects every label alike. Returns label -> {name: median [ms]}
+    for each of ``ROUND_TRIP_FIELDS`` and 'taken_p90', the 90th percentile round trip.
     """
     for index in range(WARM_UP_ROUND_TRIPS):
         for publisher in publishers.values():
@@ -346,10 +360,10 @@ def _interleaved(executor, driver, count, publishers):
             samples[label].append(round_trip(executor, driver, publisher, index))
     figures = {}
     for label, trips in samples.items():
-        last = sorted(trip[0] for trip in trips)
-        figures[label] = (statistics.median(last), last[int(0.9 * len(last))],
-                          statistics.median(trip[1] for trip in trips),
-                          statistics.median(trip[2] for trip in trips))
+        figures[label] = {name: statistics.median(trip[index] for trip in trips)
+                          for index, name in enumerate(ROUND_TRIP_FIELDS)}
+        taken = sorted(trip[0] for trip in trips)
+        figures[label]['taken_p90'] = taken[int(0.9 * len(taken))]
     return figures
 
 
@@ -476,13 +490,17 @@ def main():
 
 
 def _print_latency(where, count, figures, echo, reference):
-    """Print the predictor's and one echo's round trips and their ratio."""
+    """Print the predictor's and one echo's round trips and their ratios."""
     predictor = figures['predictor']
-    print(f'latency ({where}, {count} each): predictor median {predictor[0]:.3f} ms '
-          f'(p90 {predictor[1]:.3f}; outputs stamped after {predictor[3]:.3f}, first output '
-          f'message after {predictor[2]:.3f}), '
-          f'{reference} median {echo[0]:.3f} ms (p90 {echo[1]:.3f}); ratio '
-          f'{predictor[0] / echo[0]:.2f} (goal <= {LATENCY_GOAL_RATIO})')
+    print(f'latency ({where}, {count} each): predictor median {predictor["taken"]:.3f} ms '
+          f'(p90 {predictor["taken_p90"]:.3f}; outputs stamped after '
+          f'{predictor["stamped"]:.3f}, last written after {predictor["written"]:.3f}, '
+          f'delivered after {predictor["delivered"]:.3f}, first output taken after '
+          f'{predictor["first_taken"]:.3f}), {reference} median {echo["taken"]:.3f} ms '
+          f'(p90 {echo["taken_p90"]:.3f}; written after {echo["written"]:.3f}, delivered '
+          f'after {echo["delivered"]:.3f}); ratio {predictor["taken"] / echo["taken"]:.2f}, '
+          f'delivered {predictor["delivered"] / echo["delivered"]:.2f} (goal <= '
+          f'{LATENCY_GOAL_RATIO})')
 
 
 if __name__ == '__main__':

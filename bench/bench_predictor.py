@@ -9,7 +9,8 @@ build (60 wave frequencies, 24 headings over the full circle, 5 speeds) stands i
 output says so. Goal: median ≤ 0.1 ms for a spread sea. Prints median and percentiles of
 the wall time of single calls (time.perf_counter), for a spread and a long-crested sea,
 with speed and heading varied from call to call as odometry does (the sea state, which
-changes once per wave record, kept), and with a new sea state on every call.
+changes once per wave record, kept), and with a new sea state on every call. Each timed
+update includes reading the criterion levels (evaluated on first read, as the node does).
 
 Run: ``python bench/bench_predictor.py [--calls N] [--database PATH] [--profile PATH]``.
 """
@@ -99,6 +100,9 @@ def time_calls(predictor, sea_state, calls, generator, new_sea_state=False):
         start_cpu = cpu_clock()
         start = wall_clock()
         prediction = predictor.predict(seas[index], speeds[index], headings[index])
+        # the criteria are evaluated when first read: the update includes reading their
+        # levels, as the node does for /diagnostics
+        prediction.check_levels
         wall[index] = wall_clock() - start
         cpu[index] = cpu_clock() - start_cpu
         if not prediction.ok:

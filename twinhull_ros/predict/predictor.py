@@ -757,9 +757,6 @@ class Predictor:
         transfer, self._layout = self._transfer_functions(database, profile)
         squared = np.abs(transfer) ** 2                                # (U, B, R, W)
         self._response_count = squared.shape[2]
-        # entries of one speed table's terms: powers d × moments (m0, m2, m4) × responses
-        self._table_size = (_SPEED_FACTOR_ORDERS.size * len(MOMENT_ORDERS)
-                            * self._response_count)
         self._speed_count = squared.shape[0]
         # (B, W, U·R): contracted with the sea's energy times powers of ω once per sea state
         self._tables = np.ascontiguousarray(squared.transpose(1, 3, 0, 2)).reshape(
@@ -1029,19 +1026,17 @@ class Predictor:
         terms, energy_fraction = self._sea_state_terms(sea_state)
         start, window = self._direction_weights(beta_rad, sea_state.spreading_s)
         first, count, coefficients = self._speed_coefficients(speed_m_s)
-        # (b,) @ (b, U·5·3R): the heading window, every speed table (one plain
-        # matrix-vector product is cheaper than picking the two tables first)
-        window_terms = window @ terms[start:start + window.size]
-        # (k·5,) @ (k·5, 3R) of the k speed tables from ``first``: speed interpolation
-        # and the powers of −U/g together
-        block = self._table_size
-        moments = coefficients @ window_terms[first * block:(first + count) * block].reshape(
-            coefficients.size, -1)
+        # (b,) @ (b, k·5·3R): the heading window over the k speed tables from ``first``,
+        # a strided view (no copy) that reads only those tables
+        window_terms = window @ terms[start:start + window.size,
+                                      first:first + count].reshape(window.size, -1)
+        # (k·5,) @ (k·5, 3R): speed interpolation and the powers of −U/g together
+        moments = coefficients @ window_terms.reshape(coefficients.size, -1)
         return moments.reshape(len(MOMENT_ORDERS), -1), energy_fraction
 
     def _sea_state_terms(self, sea_state):
         """
-        Return the terms T (2B+4, U·5·3R) of the sea state and its energy fraction.
+        Return the terms T (2B+4, U, 5·3R) of the sea state and its energy fraction.
 
         T[k, β, d, n, r] = cos^d β Σ_p C(n, d) [p = n + d] Σ_ω S(ω) Δω ω^p |H_r(ω, β, U_k)|²
         (``moments``), on the repeated heading axis, and the share of the sea's m0 inside
@@ -1061,9 +1056,10 @@ class Predictor:
             self._heading_count, _SPEED_FACTOR_ORDERS.size, len(MOMENT_ORDERS),
             self._speed_count, self._response_count)
         terms *= self._cos_powers[:, :, None, None, None]
-        # (2B+4, U·d·n·R): a heading window is one contiguous block of rows
+        # (2B+4, U, d·n·R): a heading window is one block of rows, each speed table
+        # one contiguous run of a row
         terms = terms.transpose(0, 3, 1, 2, 4)[self._extended_headings].reshape(
-            self._extended_headings.size, -1)
+            self._extended_headings.size, self._speed_count, -1)
         self._last_terms = terms, float(energy.sum()) / wave_m0
         self._last_sea_state = sea_state
         return self._last_terms
