@@ -7,8 +7,12 @@ Benchmark of the node ``predictor``: latency against a bare rclpy echo, CPU shar
    -> the LAST of its output messages (midship loads) received by the driver; against a
    bare echo node (odometry in, one Float64MultiArray out) measured in the same run with
    the same driver, the two taking turns round trip by round trip. Goal: median ratio
-   <= 1.5. For the predictor it also prints when its outputs were stamped (input delivery
-   and prediction before, publications and output delivery after).
+   <= 1.5. It also prints, for both, when the answer was written by its publisher and
+   when it reached the driver's middleware (the message info of rmw, before the driver's
+   executor takes it), and the ratio of those delivery times: the latency to the output
+   messages without the consumer's own executor, which takes seven messages one by one
+   when all outputs are subscribed; for the predictor also when its outputs were stamped
+   (input delivery and prediction before, publications after).
    a. All nodes in one process and one executor, once with SingleThreadedExecutor (the
       rclpy default) and once with EventsExecutor: predictor and echo always share the
       executor, so each ratio compares like with like.
