@@ -7,6 +7,8 @@ The reference is always rclpy's own typed path: a template's bytes must deserial
 message that setting the same fields on a typed message gives.
 """
 
+import functools
+
 from geometry_msgs.msg import AccelStamped, Vector3Stamped, WrenchStamped
 import pytest
 from rclpy.serialization import deserialize_message, serialize_message
@@ -25,10 +27,7 @@ def typed(message_type, frame_id, seconds, nanoseconds, fields, values):
     message.header.stamp.nanosec = nanoseconds
     for path, value in zip(fields, values):
         *parents, name = path.split('.')
-        owner = message
-        for parent in parents:
-            owner = getattr(owner, parent)
-        setattr(owner, name, value)
+        setattr(functools.reduce(getattr, parents, message), name, value)
     return message
 
 

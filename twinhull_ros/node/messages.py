@@ -14,7 +14,7 @@ import math
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import AccelStamped, Vector3Stamped, WrenchStamped
 
-from twinhull_ros.node.serialized import SerializedMessage
+from twinhull_ros.node.serialized import assign_fields, SerializedMessage
 from twinhull_ros.predict.navigation import heading_deg_from_enu_yaw, yaw_from_quaternion
 from twinhull_ros.predict.predictor import significant_amplitudes
 from twinhull_ros.seastate.spectra import SeaState, validate_sea_state
@@ -206,12 +206,7 @@ def typed_output(kind, values, stamp, frame_id, message=None):
     message = message or message_type()
     message.header.stamp = stamp
     message.header.frame_id = frame_id
-    for path, value in zip(fields, values):
-        *parents, name = path.split('.')
-        owner = message
-        for parent in parents:
-            owner = getattr(owner, parent)
-        setattr(owner, name, value)
+    assign_fields(message, fields, values)
     return message
 
 

@@ -69,8 +69,8 @@ def _field_type(message, path):
             f'{type(message).__name__} has no field {path!r}') from None
 
 
-def _assign(message, paths, values):
-    """Set each dotted field of ``paths`` of ``message`` to the matching value."""
+def assign_fields(message, paths, values):
+    """Set each dotted field of ``paths`` of ``message`` (e.g. ``'vector.x'``) to its value."""
     for path, value in zip(paths, values):
         owner, name = _resolve(message, path)
         setattr(owner, name, value)
@@ -170,7 +170,7 @@ class SerializedMessage:
             formats.append(_FIELD_FORMATS[field_type])
         marked = deserialize_message(serialize_message(template), self.message_type)
         markers = marker_values(len(self.value_fields))
-        _assign(marked, paths, markers)
+        assign_fields(marked, paths, markers)
         marked_data = serialize_message(marked)
         order, offsets = _locate(marked_data, formats, markers)
         self._field_order, self._runs = _packing_runs(order, formats, offsets)
@@ -185,7 +185,7 @@ class SerializedMessage:
         message = deserialize_message(
             self.serialize(seconds, nanoseconds, values), self.message_type)
         expected = deserialize_message(serialize_message(template), self.message_type)
-        _assign(expected, paths, check)
+        assign_fields(expected, paths, check)
         if message != expected:
             raise SerializedLayoutError(
                 f'{self.message_type.__name__} does not deserialize to the values written')
