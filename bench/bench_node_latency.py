@@ -60,14 +60,16 @@ from nav_msgs.msg import Odometry  # noqa: E402
 import numpy as np  # noqa: E402
 import rclpy  # noqa: E402
 from rclpy.context import Context  # noqa: E402
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
 from rclpy.qos import QoSProfile  # noqa: E402
+from rclpy.signals import SignalHandlerOptions  # noqa: E402
 from std_msgs.msg import Float64MultiArray  # noqa: E402
 
 from twinhull_ros.node.lifecycle import (  # noqa: E402
-    EXECUTOR_EVENTS, EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, make_executor, spin)
+    EXECUTOR_EVENTS, EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, make_executor,
+    spin_until_stopped, StopRequest)
 from twinhull_ros.node.player import enu_quaternion  # noqa: E402
 from twinhull_ros.node.predictor_node import (  # noqa: E402
     LATCHED_QOS, PARAMETERS, PredictorNode)
@@ -298,18 +300,19 @@ def _stop(child):
 
 
 def run_echo_process(kind):
-    """Run the Echo node alone in an executor of ``kind`` until SIGINT."""
-    rclpy.init()
+    """Run the Echo node alone in an executor of ``kind`` until SIGINT/SIGTERM."""
+    stop = StopRequest().install()
+    rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
     node = Echo(None, ECHO_PREFIXES[kind])
+    executor, used = make_executor(kind)
+    if used != kind:
+        raise RuntimeError(f'{kind} executor unavailable')
+    executor.add_node(node)
     try:
-        executor, used = make_executor(kind)
-        if used != kind:
-            raise RuntimeError(f'{kind} executor unavailable')
-        executor.add_node(node)
-        spin(executor, used)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        spin_until_stopped(executor, stop)
     finally:
+        executor.remove_node(node)
+        executor.shutdown()
         node.destroy_node()
         rclpy.try_shutdown()
 

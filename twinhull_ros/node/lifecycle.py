@@ -9,6 +9,7 @@ exceptions that mean "stop" and the shutdown race are handled here once.
 
 import contextlib
 import pathlib
+import signal
 import sys
 
 import rclpy
@@ -81,27 +82,52 @@ def make_executor(kind=EXECUTOR_EVENTS, context=None, warn=None):
     return SingleThreadedExecutor(context=context), EXECUTOR_SINGLE_THREADED
 
 
-EVENTS_SPIN_STEP_S = 0.5
+SPIN_STEP_S = 0.5
 """
-Longest wait of one ``EventsExecutor.spin_once`` in ``spin`` [s]: its ``spin()`` stays in
-C++ through SIGINT/SIGTERM (rclpy Jazzy), so the loop returns to Python this often to
-let a signal stop it (a stop takes at most this long)."""
+Longest wait of one ``spin_once`` in ``spin_until_stopped`` [s]: a stop request is read
+between steps, so a stop takes at most this long."""
+
+HANDLED_STOP_SIGNALS = (signal.SIGINT, signal.SIGTERM)
+"""The signals that ``StopRequest`` turns into a request."""
 
 
-def spin(executor, kind):
+class StopRequest:
     """
-    Spin ``executor`` of ``kind`` until SIGINT/SIGTERM (which raise ``STOP_SIGNALS``).
+    SIGINT/SIGTERM recorded as a flag that the spin loop reads, never raised.
 
-    A SingleThreadedExecutor spins as usual; an EventsExecutor in ``spin_once`` steps
-    that wait at most ``EVENTS_SPIN_STEP_S`` for an event.
+    rclpy's own handlers raise KeyboardInterrupt wherever the main thread is, inside an
+    EventsExecutor's C++ ``spin_once`` among others. With rclpy 7.1.6 (Jazzy) such stops
+    ended in a crash at exit (SIGSEGV, or SIGABRT 'Destroying callback manager with
+    callbacks remaining') in about 1 in 50 to 1 in 200 stops (test_node_process, 150-200
+    stops in a row). An executable that uses this calls ``rclpy.init`` with
+    ``SignalHandlerOptions.NO`` and spins with ``spin_until_stopped``.
     """
-    if kind != EXECUTOR_EVENTS:
-        executor.spin()
-        return
+
+    def __init__(self):
+        self.requested = False
+
+    def install(self):
+        """Handle SIGINT and SIGTERM from now on; return self."""
+        for signal_number in HANDLED_STOP_SIGNALS:
+            signal.signal(signal_number, self._handle)
+        return self
+
+    def _handle(self, signal_number, frame):
+        """Record the request (a Python signal handler runs in the main thread)."""
+        self.requested = True
+
+
+def spin_until_stopped(executor, stop):
+    """
+    Spin ``executor`` in steps of at most ``SPIN_STEP_S`` until a stop.
+
+    A stop: ``stop.requested`` (SIGINT/SIGTERM through ``StopRequest``) or the executor's
+    context shut down. Works alike for every kind of ``EXECUTOR_KINDS`` (the Jazzy
+    ``EventsExecutor.spin()`` would not return to Python to see a signal at all).
+    """
     context = executor.context
-    while context.ok():
-        executor.spin_once(timeout_sec=EVENTS_SPIN_STEP_S)
-    raise ExternalShutdownException()
+    while context.ok() and not stop.requested:
+        executor.spin_once(timeout_sec=SPIN_STEP_S)
 
 
 def shipped_file(relative_path):

@@ -24,13 +24,14 @@ from rclpy.event_handler import PublisherEventCallbacks
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 from rclpy.time import Time
 from std_msgs.msg import Float64MultiArray
 
 from twinhull_ros.node import messages
 from twinhull_ros.node.lifecycle import (
     clean_stop, EXECUTOR_EVENTS, EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, LATCHED_QOS,
-    make_executor, shipped_file, spin)
+    make_executor, shipped_file, spin_until_stopped, StopRequest)
 from twinhull_ros.node.serialized import SerializedLayoutError
 from twinhull_ros.predict.navigation import relative_wave_heading_rad
 from twinhull_ros.predict.predictor import load_profile, Predictor
@@ -600,8 +601,10 @@ def messages_topic_token(name):
 
 def main(args=None):
     """Run the node until SIGINT/SIGTERM; 0 on a clean stop, 1 when it cannot start."""
-    rclpy.init(args=args)
-    node = None
+    # signals set a flag the spin loop reads (lifecycle.StopRequest), rclpy's handlers off
+    stop = StopRequest().install()
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    node = executor = None
     try:
         # a signal while loading or publishing is a stop, unless the context is still up
         with clean_stop():
@@ -617,8 +620,15 @@ def main(args=None):
                 executor.shutdown()
                 executor, kind = make_executor(EXECUTOR_SINGLE_THREADED)
             executor.add_node(node)
-            spin(executor, kind)
+            spin_until_stopped(executor, stop)
     finally:
+        # the node leaves the executor, and the executor is shut down, before anything is
+        # destroyed: an EventsExecutor left to the interpreter's exit crashed it
+        if executor is not None:
+            if node is not None:
+                executor.remove_node(node)
+            executor.shutdown()
+            executor = None
         if node is not None:
             node.destroy_node()
         rclpy.try_shutdown()
