@@ -162,9 +162,18 @@ def test_twist_speed():
 
 # --- prediction -> messages -----------------------------------------------------------
 
+def typed_messages(prediction, stamp, frame_id, reuse=None):
+    """Every output of ``prediction`` as a typed message: (kind, point) -> message."""
+    reuse = reuse or {}
+    return {(kind, point): messages.typed_output(kind, values, stamp, frame_id,
+                                                 reuse.get((kind, point)))
+            for kind, point, values in messages.output_values(prediction)}
+
+
 def test_motion_messages_fields():
     prediction = distinct_prediction()
-    translation, rotation = messages.motion_messages(prediction, STAMP, FRAME)
+    typed = typed_messages(prediction, STAMP, FRAME)
+    translation, rotation = typed[('translation', None)], typed[('rotation', None)]
     significant = {name: s.significant_amplitude for name, s in prediction.motions.items()}
     assert (translation.vector.x, translation.vector.y, translation.vector.z) == (
         0.0, significant['sway'], significant['heave'])
@@ -177,7 +186,8 @@ def test_motion_messages_fields():
 
 def test_acceleration_messages_per_point():
     prediction = distinct_prediction()
-    accelerations = messages.acceleration_messages(prediction, STAMP, FRAME)
+    accelerations = {point: message for (kind, point), message in
+                     typed_messages(prediction, STAMP, FRAME).items() if kind == 'acceleration'}
     assert sorted(accelerations) == ['bridge', 'lab']
     for point, message in accelerations.items():
         expected = prediction.accelerations[point]
@@ -191,7 +201,8 @@ def test_acceleration_messages_per_point():
 
 def test_load_messages_fields():
     prediction = distinct_prediction()
-    bridge, midship = messages.load_messages(prediction, STAMP, FRAME)
+    typed = typed_messages(prediction, STAMP, FRAME)
+    bridge, midship = typed[('bridge', None)], typed[('midship', None)]
     loads = {name: s.significant_amplitude for name, s in prediction.loads.items()}
     assert bridge.wrench.force.y == loads['split_force']
     assert bridge.wrench.torque.x == loads['split_moment']
@@ -245,9 +256,9 @@ def test_input_status_and_worst_level():
 
 def test_reused_messages_are_refilled_not_mixed():
     first = distinct_prediction()
-    translation, rotation = messages.motion_messages(first, STAMP, FRAME)
-    accelerations = messages.acceleration_messages(first, STAMP, FRAME)
-    bridge, midship = messages.load_messages(first, STAMP, FRAME)
+    typed = typed_messages(first, STAMP, FRAME)
+    translation, rotation = typed[('translation', None)], typed[('rotation', None)]
+    lab, bridge = typed[('acceleration', 'lab')], typed[('bridge', None)]
     doubled = Prediction(
         ok=True, message='',
         motions={name: statistics(2.0 * s.significant_amplitude)
@@ -258,16 +269,15 @@ def test_reused_messages_are_refilled_not_mixed():
         loads={name: statistics(2.0 * s.significant_amplitude)
                for name, s in first.loads.items()})
     later = Time(sec=99)
-    again = messages.motion_messages(doubled, later, FRAME, reuse=(translation, rotation))
-    assert again[0] is translation and again[1] is rotation
+    again = typed_messages(doubled, later, FRAME, reuse=typed)
+    assert again[('translation', None)] is translation
+    assert again[('rotation', None)] is rotation
     assert translation.vector.z == 2.0 * first.motions['heave'].significant_amplitude
     assert rotation.vector.x == 2.0 * first.motions['roll'].significant_amplitude
     assert translation.header.stamp == later
-    refilled = messages.acceleration_messages(doubled, later, FRAME, reuse=accelerations)
-    assert refilled['lab'] is accelerations['lab']
-    assert refilled['lab'].accel.linear.z == 2.0 * 0.6
-    loads = messages.load_messages(doubled, later, FRAME, reuse=(bridge, midship))
-    assert loads[0] is bridge
+    assert again[('acceleration', 'lab')] is lab
+    assert lab.accel.linear.z == 2.0 * 0.6
+    assert again[('bridge', None)] is bridge
     assert bridge.wrench.force.y == 2.0 * first.loads['split_force'].significant_amplitude
 
 
@@ -287,13 +297,7 @@ def test_output_values_order_and_content():
 @pytest.mark.parametrize('frame_id', [FRAME, 'b', 'a_much_longer_body_frame_name'])
 def test_serialized_outputs_equal_the_typed_messages(frame_id):
     prediction = distinct_prediction()
-    typed = {}
-    typed.update(zip((('translation', None), ('rotation', None)),
-                     messages.motion_messages(prediction, STAMP, frame_id)))
-    typed.update(zip((('bridge', None), ('midship', None)),
-                     messages.load_messages(prediction, STAMP, frame_id)))
-    typed.update({('acceleration', point): message for point, message in
-                  messages.acceleration_messages(prediction, STAMP, frame_id).items()})
+    typed = typed_messages(prediction, STAMP, frame_id)
     outputs = messages.output_values(prediction)
     assert len(outputs) == len(typed)
     for kind, point, values in outputs:

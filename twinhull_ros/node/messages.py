@@ -170,8 +170,15 @@ OUTPUT_FIELDS = {
     'midship': (WrenchStamped, tuple(f'wrench.{part}.{axis}'
                                      for part, axis in MIDSHIP_WRENCH_FIELDS.values())),
 }
-"""Output kind -> (message type, the dotted fields its values fill, in order); every other
-field of the message stays zero."""
+"""
+Output kind -> (message type, the dotted fields its values fill, in order); every other
+field stays zero. All significant amplitudes, in body axes ``frame_id``
+(docs/ros_interface.md): translation [m] x surge (neglected, 0), y sway, z heave, and
+rotation [rad] x roll, y pitch, z yaw, both at G; acceleration [m/s²] ``accel.linear`` at
+one monitoring point (``accel.angular`` zero); bridge loads on the starboard demihull:
+force.y split force [N], torque.x split moment, torque.y pitch-connecting moment [N·m];
+midship: force.z vertical shear force [N], torque.y vertical bending moment [N·m].
+"""
 
 
 def output_values(prediction):
@@ -222,56 +229,6 @@ def serialized_output(kind, frame_id):
     template = message_type()
     template.header.frame_id = frame_id
     return SerializedMessage(template, fields)
-
-
-def _typed_outputs(prediction, stamp, frame_id, kinds, reuse):
-    """Typed messages of the outputs of ``kinds`` (point -> message for accelerations)."""
-    messages = {}
-    for kind, point, values in output_values(prediction):
-        if kind in kinds:
-            key = point if kind == 'acceleration' else kind
-            messages[key] = typed_output(kind, values, stamp, frame_id, reuse.get(key))
-    return messages
-
-
-def motion_messages(prediction, stamp, frame_id, reuse=None):
-    """
-    Significant motion amplitudes as two ``Vector3Stamped``: translations and rotations.
-
-    Translations [m]: x surge (neglected, 0), y sway, z heave; rotations [rad]: x roll,
-    y pitch, z yaw; all at the centre of gravity G, in body axes ``frame_id``.
-    ``reuse``: the (translation, rotation) pair of an earlier call, refilled instead of new
-    messages.
-    """
-    translation, rotation = reuse or (None, None)
-    messages = _typed_outputs(prediction, stamp, frame_id, ('translation', 'rotation'),
-                              {'translation': translation, 'rotation': rotation})
-    return messages['translation'], messages['rotation']
-
-
-def acceleration_messages(prediction, stamp, frame_id, reuse=None):
-    """
-    Significant linear accelerations [m/s²] per monitoring point as ``AccelStamped``.
-
-    Returns a dict point name -> message; ``accel.linear`` holds the x, y, z components in
-    body axes ``frame_id`` at that point; ``accel.angular`` is left at zero. ``reuse``: the
-    dict of an earlier call, whose messages are refilled.
-    """
-    return _typed_outputs(prediction, stamp, frame_id, ('acceleration',), reuse or {})
-
-
-def load_messages(prediction, stamp, frame_id, reuse=None):
-    """
-    Significant loads as ``WrenchStamped`` messages: (bridge, midship).
-
-    Bridge (on the starboard demihull): force.y split force [N], torque.x split moment
-    [N·m], torque.y pitch-connecting moment [N·m]. Midship: force.z vertical shear force
-    [N], torque.y vertical bending moment [N·m]. ``reuse``: the pair of an earlier call.
-    """
-    bridge, midship = reuse or (None, None)
-    messages = _typed_outputs(prediction, stamp, frame_id, ('bridge', 'midship'),
-                              {'bridge': bridge, 'midship': midship})
-    return messages['bridge'], messages['midship']
 
 
 def _key_values(pairs):

@@ -606,7 +606,7 @@ def main(args=None):
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     node = executor = None
     try:
-        # a signal while loading or publishing is a stop, unless the context is still up
+        # a context shut down from outside while loading or publishing is a stop too
         with clean_stop():
             # the executor first: a signal during the slow start-up then finds it complete
             logger = rclpy.logging.get_logger(NODE_NAME)

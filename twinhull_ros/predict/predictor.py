@@ -1114,9 +1114,10 @@ class Predictor:
         """
         Turn the finite moments (m0, m2, m4), lists over the rows, into the Prediction.
 
-        Every statistic is computed here as arrays; the per-response and per-check objects
-        of the result are built when a caller first reads them (``ResponseView``,
-        ``CheckSequence``), so an update builds a handful of Python objects, not fifty.
+        Here: m0 clipped at 0, the RMS and the slamming probabilities, as lists. The
+        per-response objects and the criteria are computed when a caller first reads them
+        (``ResponseView``, ``CheckSequence``), so an update builds a handful of Python
+        objects, not fifty, and a caller that publishes first reads the criteria after.
         """
         exposure_time_s = self._profile.exposure_time_s
         raw_m0, m2, m4 = moments
