@@ -143,7 +143,13 @@ class Echo(Node):
 class Driver(Node):
     """Publishes odometry and records when the answer arrives."""
 
-    def __init__(self, context, all_outputs):
+    def __init__(self, context, all_outputs, message_info=True):
+        """
+        Create the publishers and subscriptions; ``message_info``: read rmw's message info.
+
+        The rclpy 7.1.6 EventsExecutor fails on callbacks that take the message info
+        (SystemError 'null argument to internal routine'): a driver in one spins without.
+        """
         super().__init__('driver', context=context)
         self.sea_state = self.create_publisher(Float64MultiArray, 'sea_state', 1)
         self.odom = self.create_publisher(Odometry, 'odom', 1)
@@ -154,10 +160,11 @@ class Driver(Node):
         self.first_arrival_s = None
         self.round_start_ns = 0
         self.answer = None
-        self.create_subscription(WrenchStamped, 'prediction/load/midship', self._arrived,
+        arrived = self._arrived if message_info else self._arrived_without_info
+        self.create_subscription(WrenchStamped, 'prediction/load/midship', arrived,
                                  LATCHED_QOS)
         for prefix in ECHO_PREFIXES.values():
-            self.create_subscription(Float64MultiArray, f'{prefix}_out', self._arrived,
+            self.create_subscription(Float64MultiArray, f'{prefix}_out', arrived,
                                      LATCHED_QOS)
         if all_outputs:
             # a realistic consumer: every output subscribed (the midship loads come last)
@@ -196,6 +203,10 @@ class Driver(Node):
         self.answer = (stamp_ns, info['source_timestamp'], info['received_timestamp'])
         self.arrivals += 1
 
+    def _arrived_without_info(self, message):
+        """Count an answer without the middleware's times (which are then NaN)."""
+        self._arrived(message, UNKNOWN_MESSAGE_INFO)
+
 
 def spin_until(executor, condition, timeout_s=WAIT_S):
     """Spin until ``condition()``; raise on the deadline."""
@@ -205,6 +216,9 @@ def spin_until(executor, condition, timeout_s=WAIT_S):
             raise TimeoutError('no answer within the deadline')
         executor.spin_once(timeout_sec=0.01)
 
+
+UNKNOWN_MESSAGE_INFO = {'source_timestamp': math.nan, 'received_timestamp': math.nan}
+"""Message info of a driver that does not read it: its times are NaN."""
 
 ROUND_TRIP_FIELDS = ('taken', 'first_taken', 'stamped', 'written', 'delivered')
 """What ``round_trip`` times [ms from the input's publication], in order:
@@ -249,7 +263,7 @@ def latency(database_path, profile_path, count, all_outputs, kind):
         node = PredictorNode(predictor=predictor, context=context, parameter_overrides=[
             Parameter('max_output_rate_hz', value=0.0)])
         echo = Echo(context)
-        driver = Driver(context, all_outputs)
+        driver = Driver(context, all_outputs, message_info=kind != EXECUTOR_EVENTS)
         executor, used = make_executor(kind, context=context)
         if used != kind:
             raise RuntimeError(f'{kind} executor unavailable')
@@ -499,14 +513,19 @@ def main():
 def _print_latency(where, count, figures, echo, reference):
     """Print the predictor's and one echo's round trips and their ratios."""
     predictor = figures['predictor']
+    delivery = not math.isnan(predictor['delivered'])
+    written = (f', last written after {predictor["written"]:.3f}, delivered after '
+               f'{predictor["delivered"]:.3f}') if delivery else ''
+    echo_written = (f'; written after {echo["written"]:.3f}, delivered after '
+                    f'{echo["delivered"]:.3f}') if delivery else ''
+    delivered_ratio = (f', delivered {predictor["delivered"] / echo["delivered"]:.2f}'
+                       if delivery else '')
     print(f'latency ({where}, {count} each): predictor median {predictor["taken"]:.3f} ms '
           f'(p90 {predictor["taken_p90"]:.3f}; outputs stamped after '
-          f'{predictor["stamped"]:.3f}, last written after {predictor["written"]:.3f}, '
-          f'delivered after {predictor["delivered"]:.3f}, first output taken after '
+          f'{predictor["stamped"]:.3f}{written}, first output taken after '
           f'{predictor["first_taken"]:.3f}), {reference} median {echo["taken"]:.3f} ms '
-          f'(p90 {echo["taken_p90"]:.3f}; written after {echo["written"]:.3f}, delivered '
-          f'after {echo["delivered"]:.3f}); ratio {predictor["taken"] / echo["taken"]:.2f}, '
-          f'delivered {predictor["delivered"] / echo["delivered"]:.2f} (goal <= '
+          f'(p90 {echo["taken_p90"]:.3f}{echo_written}); ratio '
+          f'{predictor["taken"] / echo["taken"]:.2f}{delivered_ratio} (goal <= '
           f'{LATENCY_GOAL_RATIO})')
 
 
