@@ -12,7 +12,10 @@ Benchmark of the node ``predictor``: latency against a bare rclpy echo, CPU shar
    executor takes it), and the ratio of those delivery times: the latency to the output
    messages without the consumer's own executor, which takes seven messages one by one
    when all outputs are subscribed; for the predictor also when its outputs were stamped
-   (input delivery and prediction before, publications after).
+   (input delivery and prediction before, publications after). Between processes it also
+   counts from /proc how often the predictor's main thread was preempted and how often
+   its middleware timer threads woke during the run, per predictor round trip (the
+   predictor idles while the echoes answer).
    a. All nodes in one process and one executor, once with SingleThreadedExecutor (the
       rclpy default) and once with EventsExecutor: predictor and echo always share the
       executor, so each ratio compares like with like.
@@ -73,6 +76,7 @@ from twinhull_ros.node.lifecycle import (  # noqa: E402
 from twinhull_ros.node.player import enu_quaternion  # noqa: E402
 from twinhull_ros.node.predictor_node import (  # noqa: E402
     LATCHED_QOS, PARAMETERS, PredictorNode)
+from twinhull_ros.node.scheduling import MIDDLEWARE_TIMER_THREAD_PREFIXES  # noqa: E402
 from twinhull_ros.predict.predictor import load_profile, Predictor  # noqa: E402
 from twinhull_ros.rao import database as rao_database  # noqa: E402
 
@@ -354,7 +358,12 @@ def latency_between_processes(database_path, profile_path, count, all_outputs, k
         publishers = {'predictor': driver.odom}
         publishers.update({f'echo {each}': driver.echoes[ECHO_PREFIXES[each]]
                            for each in EXECUTOR_KINDS})
+        before = _thread_switches(children[0].pid)
         figures = _interleaved(executor, driver, count, publishers)
+        after = _thread_switches(children[0].pid)
+        figures['predictor'].update({
+            name: (after[name] - before[name]) / (count + WARM_UP_ROUND_TRIPS)
+            for name in after})
         executor.shutdown()
         driver.destroy_node()
         return figures
@@ -392,6 +401,24 @@ def _process_cpu_s(pid):
     """User + system CPU time [s] of process ``pid`` from /proc."""
     fields = pathlib.Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()
     return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
+
+
+def _thread_switches(pid):
+    """
+    Context switches of process ``pid`` so far, from /proc: a dict of two counts.
+
+    'preempted': the main thread's involuntary switches (the node's callbacks and
+    publications run there); 'timer_wakeups': the voluntary switches of the middleware's
+    timed-event threads (Fast DDS 'dds.ev.*': one per wake-up).
+    """
+    counts = {'preempted': 0, 'timer_wakeups': 0}
+    for task in pathlib.Path(f'/proc/{pid}/task').iterdir():
+        status = dict(line.split(':', 1) for line in (task / 'status').read_text().splitlines())
+        if int(task.name) == pid:
+            counts['preempted'] += int(status['nonvoluntary_ctxt_switches'])
+        elif status['Name'].strip().startswith(MIDDLEWARE_TIMER_THREAD_PREFIXES):
+            counts['timer_wakeups'] += int(status['voluntary_ctxt_switches'])
+    return counts
 
 
 def _process_memory_mb(pid):
@@ -520,10 +547,13 @@ def _print_latency(where, count, figures, echo, reference):
                     f'{echo["delivered"]:.3f}') if delivery else ''
     delivered_ratio = (f', delivered {predictor["delivered"] / echo["delivered"]:.2f}'
                        if delivery else '')
+    switches = (f'; per round trip its thread preempted {predictor["preempted"]:.1f} times, '
+                f'its timer threads woken {predictor["timer_wakeups"]:.1f}'
+                if 'preempted' in predictor else '')
     print(f'latency ({where}, {count} each): predictor median {predictor["taken"]:.3f} ms '
           f'(p90 {predictor["taken_p90"]:.3f}; outputs stamped after '
           f'{predictor["stamped"]:.3f}{written}, first output taken after '
-          f'{predictor["first_taken"]:.3f}), {reference} median {echo["taken"]:.3f} ms '
+          f'{predictor["first_taken"]:.3f}{switches}), {reference} median {echo["taken"]:.3f} ms '
           f'(p90 {echo["taken_p90"]:.3f}{echo_written}); ratio '
           f'{predictor["taken"] / echo["taken"]:.2f}{delivered_ratio} (goal <= '
           f'{LATENCY_GOAL_RATIO})')

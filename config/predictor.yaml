@@ -30,3 +30,7 @@
     # about half the CPU per message; falls back to 'single_threaded' with a warning where
     # it is unavailable) or 'single_threaded' (the classic SingleThreadedExecutor).
     executor: events
+    # The predictor executable runs the middleware's timed-event threads (Fast DDS
+    # 'dds.ev.*') under SCHED_BATCH: the timer that every publication restarts then no
+    # longer preempts the publishing thread (Linux; docs/ros_interface.md, Performance).
+    batch_middleware_timers: true

@@ -21,10 +21,11 @@ import pytest
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.serialization import deserialize_message
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Float64MultiArray
 
-from twinhull_ros.node import predictor_node
+from twinhull_ros.node import messages, predictor_node
 from twinhull_ros.node.lifecycle import EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, make_executor
 from twinhull_ros.node.predictor_node import HOLDING_NOTE, LATCHED_QOS, PredictorNode
 from twinhull_ros.node.serialized import SerializedLayoutError
@@ -484,6 +485,29 @@ def test_frame_id_changed_at_run_time_reaches_every_output(rig_factory):
     assert {message.header.frame_id for message in rig.tester.received.values()} == {
         'hull_b'}
     assert_outputs_equal(rig.tester, second)
+
+
+def test_outputs_are_prepared_before_the_first_prediction(rig_factory):
+    """Every output topic and serialized template exists at start-up and after a frame change."""
+    rig = rig_factory()
+    topics = {f'/prediction/acceleration/{point}' for point in rig.predictor.point_names} | {
+        '/prediction/motion/translation', '/prediction/motion/rotation',
+        '/prediction/load/bridge', '/prediction/load/midship'}
+
+    def published_topics():
+        return {name for name, _ in rig.node.get_publisher_names_and_types_by_node(
+            rig.node.get_name(), rig.node.get_namespace())}
+    assert rig.spin_until(lambda: topics <= published_topics()), published_topics()
+    for frame_id in ('base_link', 'hull_b'):
+        if frame_id != 'base_link':
+            result, = rig.node.set_parameters([Parameter('frame_id', value=frame_id)])
+            assert result.successful, result.reason
+        writers = rig.node._serialized_outputs
+        assert set(writers) == set(messages.OUTPUT_FIELDS) and all(writers.values())
+        message = deserialize_message(writers['midship'].serialize(1, 2, (3.0, 4.0)),
+                                      WrenchStamped)
+        assert message.header.frame_id == frame_id
+    assert rig.tester.counts.get('midship', 0) == 0  # nothing published before an input
 
 
 def stamp_ns(message):

@@ -14,6 +14,7 @@ from conftest import wait_until
 import pytest
 from test_node_predictor import PROFILE, synthetic_database
 
+from twinhull_ros.node.scheduling import MIDDLEWARE_TIMER_THREAD_PREFIXES
 from twinhull_ros.rao.database import save_database
 
 SOURCE_ROOT = pathlib.Path(__file__).resolve().parents[1]
@@ -126,3 +127,38 @@ def test_unknown_executor_is_a_clear_start_up_error(files):
     assert child.wait() == 1, child.output
     assert "executor must be one of ('events', 'single_threaded')" in child.output
     assert 'Traceback' not in child.output
+
+
+def middleware_timer_policies(pid):
+    """Return {thread name: scheduling policy} of the Fast DDS timer threads of ``pid``."""
+    policies = {}
+    for entry in pathlib.Path(f'/proc/{pid}/task').iterdir():
+        name = (entry / 'comm').read_text().strip()
+        if name.startswith(MIDDLEWARE_TIMER_THREAD_PREFIXES):
+            policies[name] = os.sched_getscheduler(int(entry.name))
+    return policies
+
+
+@pytest.mark.skipif(not hasattr(os, 'SCHED_BATCH'), reason='Linux scheduling policies')
+@pytest.mark.parametrize('batch', [True, False])
+def test_middleware_timer_threads_are_batch_scheduled(files, batch):
+    """The executable puts the timer threads under SCHED_BATCH unless told not to."""
+    child = Child(file_arguments(files) + ['-p', f'batch_middleware_timers:={batch}'])
+    try:
+        assert wait_until(lambda: 'ready' in child.output or child.process.poll() is not None,
+                          START_TIMEOUT_S) and child.process.poll() is None, child.output
+        if batch:
+            assert wait_until(lambda: 'SCHED_BATCH for dds.ev.' in child.output, 5.0), (
+                child.output)
+        else:
+            # main() passes the choice right after 'ready'; give it ample time
+            wait_until(lambda: False, 1.0)
+        policies = middleware_timer_policies(child.process.pid)
+        assert policies, 'no Fast DDS timer thread found'
+        expected = os.SCHED_BATCH if batch else os.SCHED_OTHER
+        assert set(policies.values()) == {expected}, policies
+        # the node's own thread keeps the default policy
+        assert os.sched_getscheduler(child.process.pid) == os.SCHED_OTHER
+    finally:
+        child.process.send_signal(signal.SIGINT)
+        assert child.wait() == 0, child.output

@@ -32,6 +32,7 @@ from twinhull_ros.node import messages
 from twinhull_ros.node.lifecycle import (
     clean_stop, EXECUTOR_EVENTS, EXECUTOR_KINDS, EXECUTOR_SINGLE_THREADED, LATCHED_QOS,
     make_executor, shipped_file, spin_until_stopped, StopRequest)
+from twinhull_ros.node.scheduling import batch_schedule_threads
 from twinhull_ros.node.serialized import SerializedLayoutError
 from twinhull_ros.predict.navigation import relative_wave_heading_rad
 from twinhull_ros.predict.predictor import load_profile, Predictor
@@ -147,6 +148,11 @@ PARAMETERS = {
         "EventsExecutor, the cheapest wake-ups; falls back to 'single_threaded' with a "
         "warning where it is unavailable) or 'single_threaded' (SingleThreadedExecutor)",
         read_only=True)),
+    'batch_middleware_timers': (True, _descriptor(
+        "predictor executable: run the middleware's timed-event threads (Fast DDS "
+        "'dds.ev.*') under SCHED_BATCH, so that the timer every publication restarts no "
+        'longer preempts the publishing thread (Linux; node/scheduling.py)',
+        read_only=True)),
 }
 """Every parameter: name -> (default, descriptor)."""
 
@@ -219,6 +225,7 @@ class PredictorNode(Node):
         self._acceleration_publishers = {}
         self._output_messages = {}
         self._serialized_outputs = {}
+        self._prepare_outputs()
         self._sim_time = self.get_parameter(USE_SIM_TIME).value
         self._diagnostics_publisher = self._output_publisher(DiagnosticArray, '/diagnostics')
         self.create_subscription(Float64MultiArray, 'sea_state', self._on_sea_state,
@@ -272,6 +279,7 @@ class PredictorNode(Node):
         if 'frame_id' in names:
             self._serialized_outputs.clear()
             self._output_messages.clear()
+            self._prepare_outputs()
         if 'publish_rate_hz' in names:
             self.destroy_timer(self._timer)
             self._timer = self.create_timer(1.0 / self._parameter('publish_rate_hz'),
@@ -440,6 +448,19 @@ class PredictorNode(Node):
         if fresh_levels != self._published_levels:
             self._publish_diagnostics()
 
+    def _prepare_outputs(self):
+        """
+        Create every point's publisher and every kind's serialized template now.
+
+        Made on first use instead, they cost the first prediction after start-up (or after a
+        ``frame_id`` change) a few milliseconds on its publishing path; the late subscriber
+        also finds every output topic from the start.
+        """
+        for point in self._predictor.point_names:
+            self._acceleration_publisher(point)
+        for kind in messages.OUTPUT_FIELDS:
+            self._serialized_writer(kind)
+
     def _acceleration_publisher(self, point):
         """Return the latched publisher of point ``point`` (created on first use)."""
         if point not in self._acceleration_publishers:
@@ -468,20 +489,13 @@ class PredictorNode(Node):
         """
         Return the message of output ``kind`` (of ``point``): bytes, or typed as fallback.
 
-        The serialized template (``node.serialized``) is made on first use per kind and
-        frame id (the points' accelerations share one: ``serialize`` returns a copy); where
+        The serialized template (``node.serialized``) is made per kind and frame id by
+        ``_prepare_outputs`` (the points' accelerations share one: ``serialize`` returns a
+        copy); where
         the middleware's form cannot be rewritten in place, the output is published as a
         typed message, refilled from one update to the next.
         """
-        writer = self._serialized_outputs.get(kind)
-        if writer is None:
-            try:
-                writer = messages.serialized_output(kind, self._parameter('frame_id'))
-            except SerializedLayoutError as error:
-                self.get_logger().warning(
-                    f'publishing the {kind} output {point or ""} as typed messages: {error}')
-                writer = False
-            self._serialized_outputs[kind] = writer
+        writer = self._serialized_writer(kind)
         if writer:
             return writer.serialize(seconds, nanoseconds, values)
         key = kind, point
@@ -490,6 +504,19 @@ class PredictorNode(Node):
             self._parameter('frame_id'), self._output_messages.get(key))
         self._output_messages[key] = message
         return message
+
+    def _serialized_writer(self, kind):
+        """Return the serialized template of output ``kind``, False where none can be made."""
+        writer = self._serialized_outputs.get(kind)
+        if writer is None:
+            try:
+                writer = messages.serialized_output(kind, self._parameter('frame_id'))
+            except SerializedLayoutError as error:
+                self.get_logger().warning(
+                    f'publishing the {kind} outputs as typed messages: {error}')
+                writer = False
+            self._serialized_outputs[kind] = writer
+        return writer
 
     # diagnostics -----------------------------------------------------------------------
 
@@ -619,6 +646,10 @@ def main(args=None):
             if node.get_parameter('executor').value == EXECUTOR_SINGLE_THREADED != kind:
                 executor.shutdown()
                 executor, kind = make_executor(EXECUTOR_SINGLE_THREADED)
+            if node.get_parameter('batch_middleware_timers').value:
+                # the node made the participant, and with it its threads
+                outcome = batch_schedule_threads()
+                (logger.warning if outcome.failures else logger.info)(outcome.message)
             executor.add_node(node)
             spin_until_stopped(executor, stop)
     finally:
