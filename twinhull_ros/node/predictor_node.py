@@ -491,9 +491,8 @@ class PredictorNode(Node):
 
         The serialized template (``node.serialized``) is made per kind and frame id by
         ``_prepare_outputs`` (the points' accelerations share one: ``serialize`` returns a
-        copy); where
-        the middleware's form cannot be rewritten in place, the output is published as a
-        typed message, refilled from one update to the next.
+        copy); where the middleware's form cannot be rewritten in place, the output is
+        published as a typed message, refilled from one update to the next.
         """
         writer = self._serialized_writer(kind)
         if writer:
