@@ -7,8 +7,9 @@ Each publication to a reliable subscriber restarts a per-reader timer of Fast DD
 NACK-suppression event, ``ReaderProxy::from_unsent_to_status``), which wakes the
 participant's timed-event thread (named ``dds.ev.<participant>``). Under the default
 policy the woken thread, having slept, preempts the thread that publishes at once: with
-the seven outputs about twenty preemptions of the node's thread per prediction, which
-doubled the time to write them (docs/ros_interface.md, Performance). Under ``SCHED_BATCH``
+the seven outputs subscribed, 11-35 preemptions of the node's thread per prediction in the
+latency bench (3-6 under ``SCHED_BATCH``), and twice the time to write them
+(docs/ros_interface.md, Performance). Under ``SCHED_BATCH``
 a woken thread does not preempt a running one (Linux's fair scheduler), so that the timer
 work runs when the publishing thread next sleeps, a fraction of a millisecond later; the
 timers themselves (heartbeats every seconds, NACK responses after milliseconds) keep their
