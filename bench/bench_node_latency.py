@@ -413,7 +413,11 @@ def _thread_switches(pid):
     """
     counts = {'preempted': 0, 'timer_wakeups': 0}
     for task in pathlib.Path(f'/proc/{pid}/task').iterdir():
-        status = dict(line.split(':', 1) for line in (task / 'status').read_text().splitlines())
+        try:
+            lines = (task / 'status').read_text().splitlines()
+        except OSError:
+            continue  # a thread that ended meanwhile
+        status = dict(line.split(':', 1) for line in lines)
         if int(task.name) == pid:
             counts['preempted'] += int(status['nonvoluntary_ctxt_switches'])
         elif status['Name'].strip().startswith(MIDDLEWARE_TIMER_THREAD_PREFIXES):
